@@ -1,0 +1,24 @@
+# Test suites; each folder joins once it has a CMakeLists.txt. Labels: unit,
+# property, corpus, slow (ctest -L / -LE select them).
+include(GoogleTest)
+set(DELPSC_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set(DELPSC_CGAL_DATA ${PROJECT_SOURCE_DIR}/data/cgal)
+
+# delpsc_add_gtest(name LABELS l1 [l2...] SOURCES s1 ... LIBS lib ...)
+function(delpsc_add_gtest name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DELPSC_FIXTURES="${DELPSC_FIXTURES}" DELPSC_CGAL_DATA="${DELPSC_CGAL_DATA}"
+    DELPSC_BINARY="$<TARGET_FILE:delpsc>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  delpsc_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(suite unit/psc unit/cli unit/verify unit/mesher unit/generators property corpus)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()
