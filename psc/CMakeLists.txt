@@ -1,9 +1,18 @@
 # The domain model: PSC, validation, readers/writers, the stratified mesh.
-# CGAL is used only inside import_surface.cpp and crossings.cpp; VTK only in
-# mesh_vtu.cpp.
+# CGAL lives only in crossings.cpp and surface_reader.cpp; VTK only in
+# mesh_vtu.cpp (the three slow translation units).
 add_library(delpsc_psc
   psc.cpp
   atomic_file.cpp
+  incidence.cpp
+  validate.cpp
+  crossings.cpp
+  psc_json.cpp
+  surface_reader.cpp
+  import_surface.cpp
+  mesh_io.cpp
+  mesh_medit.cpp
+  mesh_vtu.cpp
 )
 target_include_directories(delpsc_psc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc_psc

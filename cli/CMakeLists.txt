@@ -1,0 +1,9 @@
+# The single `delpsc` executable: one file per subcommand.
+add_executable(delpsc
+  main.cpp
+  cmd_import.cpp
+  cmd_info.cpp
+)
+target_include_directories(delpsc PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(delpsc PRIVATE delpsc_psc CLI11::CLI11)
+delpsc_warnings(delpsc)

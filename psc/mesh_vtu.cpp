@@ -1,0 +1,153 @@
+// VTK XML unstructured grid (.vtu): points with `weight` and `dimension`,
+// cells (vertex, line, triangle, tetra) with `dimension` and `element`.
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkCommand.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdList.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "psc/errors.h"
+#include "psc/mesh_formats.h"
+
+namespace delpsc {
+namespace {
+
+// Collects VTK's error events instead of letting VTK print them, so that a
+// malformed file becomes one InputError with VTK's own words in it.
+class ErrorCatcher : public vtkCommand {
+ public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (message.empty() && data) message = static_cast<const char*>(data);
+    failed = true;
+  }
+  bool failed = false;
+  std::string message;
+};
+
+vtkSmartPointer<vtkIntArray> int_array(const char* name, vtkIdType n) {
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->SetNumberOfValues(n);
+  return a;
+}
+
+}  // namespace
+
+void write_vtu(const StratifiedMesh& mesh, const std::string& path) {
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.points.size()));
+  for (size_t i = 0; i < mesh.points.size(); ++i) points->SetPoint(static_cast<vtkIdType>(i), mesh.points[i].data());
+  grid->SetPoints(points);
+
+  vtkNew<vtkDoubleArray> weight;
+  weight->SetName("weight");
+  weight->SetNumberOfValues(static_cast<vtkIdType>(mesh.points.size()));
+  auto pdim = int_array("dimension", static_cast<vtkIdType>(mesh.points.size()));
+  for (size_t i = 0; i < mesh.points.size(); ++i) {
+    weight->SetValue(static_cast<vtkIdType>(i), i < mesh.weights.size() ? mesh.weights[i] : 0.0);
+    pdim->SetValue(static_cast<vtkIdType>(i), i < mesh.point_dimension.size() ? mesh.point_dimension[i] : -1);
+  }
+  grid->GetPointData()->AddArray(weight);
+  grid->GetPointData()->AddArray(pdim);
+
+  const vtkIdType ncells =
+      static_cast<vtkIdType>(mesh.corners.size() + mesh.edges.size() + mesh.triangles.size() + mesh.tets.size());
+  grid->Allocate(ncells);
+  auto cdim = int_array("dimension", ncells);
+  auto element = int_array("element", ncells);
+  vtkIdType cell = 0;
+  auto add = [&](int type, const int* v, int n, int dim, int id) {
+    vtkIdType ids[4];
+    for (int k = 0; k < n; ++k) ids[k] = v[k];
+    grid->InsertNextCell(type, n, ids);
+    cdim->SetValue(cell, dim);
+    element->SetValue(cell, id);
+    ++cell;
+  };
+  for (const auto& c : mesh.corners) add(VTK_VERTEX, &c.vertex, 1, 0, c.corner);
+  for (const auto& e : mesh.edges) add(VTK_LINE, e.v.data(), 2, 1, e.curve);
+  for (const auto& t : mesh.triangles) add(VTK_TRIANGLE, t.v.data(), 3, 2, t.patch);
+  for (const auto& t : mesh.tets) add(VTK_TETRA, t.v.data(), 4, 3, t.volume);
+  grid->GetCellData()->AddArray(cdim);
+  grid->GetCellData()->AddArray(element);
+
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  vtkNew<ErrorCatcher> errors;
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToBinary();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1 || errors->failed)
+    throw InputError("output-writable", path, "cannot write " + path + (errors->message.empty() ? "" : ": " + errors->message));
+}
+
+StratifiedMesh read_vtu(const std::string& path) {
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw InputError("file-readable", path, "cannot open " + path);
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      throw InputError("file-empty", path, path + ": the file is empty");
+  }
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  vtkNew<ErrorCatcher> errors;
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (errors->failed || !grid)
+    throw InputError("vtu-syntax", path, path + ": not a readable VTK unstructured grid" +
+                                             (errors->message.empty() ? "" : " (" + errors->message + ")"));
+  StratifiedMesh mesh;
+  const vtkIdType np = grid->GetNumberOfPoints();
+  if (np == 0) throw InputError("vtu-syntax", path, path + ": has no points");
+  mesh.points.resize(np);
+  for (vtkIdType i = 0; i < np; ++i) grid->GetPoint(i, mesh.points[i].data());
+
+  auto* weight = vtkDoubleArray::SafeDownCast(grid->GetPointData()->GetArray("weight"));
+  auto* pdim = grid->GetPointData()->GetArray("dimension");
+  mesh.has_weights = weight != nullptr;
+  mesh.weights.assign(np, 0.0);
+  mesh.point_dimension.assign(np, -1);
+  for (vtkIdType i = 0; i < np; ++i) {
+    if (weight) mesh.weights[i] = weight->GetValue(i);
+    if (pdim) mesh.point_dimension[i] = static_cast<int>(pdim->GetTuple1(i));
+  }
+
+  auto* cdim = grid->GetCellData()->GetArray("dimension");
+  auto* element = grid->GetCellData()->GetArray("element");
+  mesh.labels_trusted = cdim != nullptr && element != nullptr;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
+    grid->GetCellPoints(c, ids);
+    const int id = element ? static_cast<int>(element->GetTuple1(c)) : -1;
+    auto v = [&](int k) { return static_cast<int>(ids->GetId(k)); };
+    switch (grid->GetCellType(c)) {
+      case VTK_VERTEX: mesh.corners.push_back({v(0), id}); break;
+      case VTK_LINE: mesh.edges.push_back({{v(0), v(1)}, id}); break;
+      case VTK_TRIANGLE: mesh.triangles.push_back({{v(0), v(1), v(2)}, id}); break;
+      case VTK_TETRA: mesh.tets.push_back({{v(0), v(1), v(2), v(3)}, id}); break;
+      default:
+        throw InputError("vtu-cell-type", path, path + ": cell " + std::to_string(c) + " has VTK type " +
+                                                    std::to_string(grid->GetCellType(c)) +
+                                                    "; a stratified mesh holds vertices, lines, triangles and tetras only");
+    }
+  }
+  check_mesh_consistency(mesh, path);
+  return mesh;
+}
+
+}  // namespace delpsc
