@@ -92,6 +92,9 @@ int run_info(const InfoArgs& args) {
       for (const Violation& v : verdict.violations) std::cout << "    " << v.message << "\n";
     }
   }
+  if (!verdict.ok())
+    std::cerr << "delpsc: error: " << args.file << " is not a valid PSC (" << verdict.total
+              << " rule violations; first: " << verdict.violations.front().message << ")\n";
   return verdict.ok() ? kExitOk : kExitBadInput;
 }
 

@@ -23,6 +23,16 @@ int main(int argc, char** argv) {
   cli::add_info_command(app, action);
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);
 
+  // CLI11 would report a mistyped subcommand as a missing one; name it.
+  auto known = [&](const std::string& name) {
+    for (CLI::App* sub : app.get_subcommands({}))
+      if (sub->get_name() == name) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::cerr << "delpsc: unknown subcommand '" << argv[1] << "'; run 'delpsc --help' for the list\n";
+    return kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -135,6 +135,10 @@ Psc parse_psc_json(const std::string& text, const std::string& source) {
   } catch (const json::parse_error& e) {
     throw InputError("json-syntax", source,
                      source + ": not valid JSON (" + std::string(e.what()) + ")");
+  } catch (const json::out_of_range& e) {
+    // nlohmann refuses numbers beyond the double range, such as 1e999.
+    throw InputError("vertex-finite", source,
+                     source + ": a number is out of range, not a finite double (" + std::string(e.what()) + ")");
   }
   if (!root.is_object()) shape_error(source, "top level", "must be a JSON object");
   const json& format = require(root, "format", source, "top level");

@@ -1,6 +1,9 @@
 #include "psc/surface_reader.h"
 
+#include <cctype>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -8,6 +11,100 @@
 #include "psc/errors.h"
 
 namespace delpsc {
+namespace {
+
+// OFF is read by our own parser so that a bad file gets a message naming the
+// line and the record (CGAL's reader only says that it failed).
+class OffParser {
+ public:
+  OffParser(std::istream& in, std::string path) : in_(in), path_(std::move(path)) {}
+
+  TriangleSoup parse() {
+    std::string header = next_line("the OFF header");
+    std::istringstream hs(header);
+    std::string tag;
+    hs >> tag;
+    if (tag.size() < 3 || tag.compare(tag.size() - 3, 3, "OFF") != 0)
+      fail("must start with OFF, got '" + tag + "'");
+    if (tag != "OFF" && tag != "COFF" && tag != "NOFF" && tag != "CNOFF")
+      fail("the variant '" + tag + "' is not supported (OFF, COFF, NOFF, CNOFF are)");
+    long long nv = -1, nf = -1, ne = 0;
+    if (!(hs >> nv)) {
+      std::istringstream cs(next_line("the vertex and face counts"));
+      if (!(cs >> nv >> nf >> ne)) fail("the counts line must hold three integers");
+    } else if (!(hs >> nf)) {
+      fail("the header must give vertex, face and edge counts");
+    }
+    if (nv < 0 || nf < 0 || nv > 100000000 || nf > 100000000)
+      fail("impossible counts: " + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces");
+    TriangleSoup soup;
+    soup.points.reserve(nv);
+    for (long long i = 0; i < nv; ++i) {
+      std::istringstream ls(next_line("vertex " + std::to_string(i)));
+      Point3 p;
+      std::string tok;
+      for (int k = 0; k < 3; ++k) {
+        if (!(ls >> tok)) fail("vertex " + std::to_string(i) + " needs three coordinates");
+        char* end = nullptr;
+        p[k] = std::strtod(tok.c_str(), &end);
+        if (*end != '\0') fail("vertex " + std::to_string(i) + " has a coordinate that is not a number: '" + tok + "'");
+        if (!std::isfinite(p[k]))
+          throw InputError("vertex-finite", "vertex:" + std::to_string(i),
+                           path_ + " line " + std::to_string(line_) + ": vertex:" + std::to_string(i) +
+                               " has a non-finite coordinate '" + tok + "' [vertex-finite]");
+      }
+      soup.points.push_back(p);
+    }
+    for (long long f = 0; f < nf; ++f) {
+      std::istringstream ls(next_line("face " + std::to_string(f)));
+      long long n = 0;
+      if (!(ls >> n)) fail("face " + std::to_string(f) + " must start with its vertex count");
+      if (n < 3) fail("face " + std::to_string(f) + " has " + std::to_string(n) + " vertices; a face needs at least 3");
+      std::vector<int> poly;
+      for (long long k = 0; k < n; ++k) {
+        long long v = -1;
+        if (!(ls >> v)) fail("face " + std::to_string(f) + " lists fewer than " + std::to_string(n) + " vertices");
+        if (v < 0 || v >= nv)
+          throw InputError("index-range", "face:" + std::to_string(f),
+                           path_ + " line " + std::to_string(line_) + ": face " + std::to_string(f) + " uses vertex " +
+                               std::to_string(v) + ", but there are " + std::to_string(nv) + " vertices [index-range]");
+        poly.push_back(static_cast<int>(v));
+      }
+      if (n > 3) ++soup.fan_triangulated_polygons;
+      for (size_t i = 1; i + 1 < poly.size(); ++i) soup.triangles.push_back({poly[0], poly[i], poly[i + 1]});
+    }
+    return soup;
+  }
+
+ private:
+  // The next line that is neither blank nor a comment.
+  std::string next_line(const std::string& what) {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++line_;
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      if (line.find_first_not_of(" \t\r") != std::string::npos) return line;
+    }
+    fail(what + " expected, but the file ends at line " + std::to_string(line_) + " (truncated?)");
+  }
+  [[noreturn]] void fail(const std::string& message) const {
+    throw InputError("off-syntax", path_, path_ + " line " + std::to_string(line_) + ": " + message + " [off-syntax]");
+  }
+
+  std::istream& in_;
+  std::string path_;
+  int line_ = 0;
+};
+
+bool has_off_extension(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".off";
+}
+
+}  // namespace
 
 TriangleSoup read_triangle_soup(const std::string& path) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -16,6 +113,12 @@ TriangleSoup read_triangle_soup(const std::string& path) {
     if (!probe) throw InputError("file-readable", path, "cannot open " + path);
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw InputError("file-empty", path, path + ": the file is empty");
+  }
+  if (has_off_extension(path)) {
+    std::ifstream in(path, std::ios::binary);
+    TriangleSoup soup = OffParser(in, path).parse();
+    if (soup.triangles.empty()) throw InputError("surface-readable", path, path + ": holds no triangle");
+    return soup;
   }
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;

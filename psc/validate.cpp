@@ -81,15 +81,20 @@ bool check_indices(const Psc& psc, Collector& out) {
   return ok;
 }
 
-void check_vertices(const Psc& psc, Collector& out) {
+// Returns false when some coordinate is not finite (the geometric rules are
+// then skipped: they would only repeat the same problem as noise).
+bool check_vertices(const Psc& psc, Collector& out) {
+  bool ok = true;
   for (size_t i = 0; i < psc.vertices.size(); ++i) {
     const Point3& p = psc.vertices[i];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
       std::ostringstream s;
       s << "has a non-finite coordinate (" << p[0] << ", " << p[1] << ", " << p[2] << ")";
       out.add("vertex-finite", "vertex:" + std::to_string(i), s.str());
+      ok = false;
     }
   }
+  return ok;
 }
 
 void check_corners_and_curves(const Psc& psc, Collector& out) {
@@ -288,8 +293,8 @@ ValidationResult validate(const Psc& psc, const ValidationOptions& options) {
   if (psc.vertices.empty()) out.add("vertices-present", "file", "the PSC has no vertices");
   if (psc.corners.empty() && psc.curves.empty() && psc.patches.empty())
     out.add("elements-present", "file", "the PSC has no corners, curves or patches");
-  check_vertices(psc, out);
-  if (!check_indices(psc, out)) return result;
+  const bool finite = check_vertices(psc, out);
+  if (!check_indices(psc, out) || !finite) return result;
   check_corners_and_curves(psc, out);
   check_patches(psc, options, out);
   check_volumes(psc, out);

@@ -1,0 +1,123 @@
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "psc/errors.h"
+#include "psc/import_surface.h"
+#include "psc/incidence.h"
+#include "psc/psc_json.h"
+#include "psc/validate.h"
+
+namespace delpsc {
+namespace {
+
+std::string cad(const std::string& name) { return std::string(DELPSC_CGAL_DATA) + "/" + name; }
+
+int closed_curves(const Psc& psc) {
+  int n = 0;
+  for (const Curve& c : psc.curves) n += c.closed;
+  return n;
+}
+
+// The counts below were read off pictures of each model (patches coloured,
+// curves and corners drawn), not copied from the program's output:
+//  - fandisk: 12 faces, 35 feature lines (two of them fade out inside a face
+//    and end at a corner there), 25 corners.
+//  - anchor: 15 faces, 32 feature lines, 16 corners; five drilled holes (one
+//    through the arch, two down through the plate, two through the side wall)
+//    give ten rims, closed curves with no corner.
+//  - part: a plate with a hole: top, bottom, side and hole wall, bounded by 3
+//    closed rims and no corner (the fourth rim is rounded off below 60 deg).
+struct CadCase {
+  const char* file;
+  int corners, curves, closed, patches;
+};
+
+class CadImport : public ::testing::TestWithParam<CadCase> {};
+
+TEST_P(CadImport, CountsMatchTheModelAndRoundTrip) {
+  const CadCase c = GetParam();
+  ImportReport rep;
+  const Psc psc = import_surface(cad(c.file), {}, &rep);
+  EXPECT_EQ(static_cast<int>(psc.corners.size()), c.corners);
+  EXPECT_EQ(static_cast<int>(psc.curves.size()), c.curves);
+  EXPECT_EQ(closed_curves(psc), c.closed);
+  EXPECT_EQ(static_cast<int>(psc.patches.size()), c.patches);
+  ASSERT_EQ(psc.volumes.size(), 1u);
+  const ValidationResult r = validate(psc);
+  EXPECT_TRUE(r.ok()) << (r.violations.empty() ? "" : r.violations[0].message);
+  // Every patch faces outward from the one solid.
+  for (const Patch& p : psc.patches) EXPECT_EQ(p.volumes, (std::array<int, 2>{-1, 0}));
+
+  const std::string text = psc_to_json_text(psc);
+  const Psc back = parse_psc_json(text);
+  EXPECT_EQ(psc_to_json_text(back), text);
+  EXPECT_EQ(back.vertices, psc.vertices);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, CadImport,
+                         ::testing::Values(CadCase{"fandisk.off", 25, 35, 0, 12}, CadCase{"anchor.off", 16, 32, 10, 15},
+                                           CadCase{"part.off", 0, 3, 3, 4}),
+                         [](const auto& info) {
+                           std::string n = info.param.file;
+                           return n.substr(0, n.find('.'));
+                         });
+
+TEST(Import, CubeGivesEightCornersTwelveCurvesSixPatches) {
+  const Psc psc = import_surface(cad("cube.off"));
+  EXPECT_EQ(psc.corners.size(), 8u);
+  EXPECT_EQ(psc.curves.size(), 12u);
+  EXPECT_EQ(psc.patches.size(), 6u);
+  EXPECT_TRUE(validate(psc).ok());
+  const Incidences inc = derive_incidences(psc);
+  for (const auto& curves : inc.patch_curves) EXPECT_EQ(curves.size(), 4u);
+}
+
+TEST(Import, OpenHalfCylinderHasNoVolume) {
+  // cylinder.off is half a cylinder: a curved sheet bounded by two half
+  // circles and two straight lines meeting at four corners.
+  const Psc psc = import_surface(cad("cylinder.off"));
+  EXPECT_EQ(psc.corners.size(), 4u);
+  EXPECT_EQ(psc.curves.size(), 4u);
+  EXPECT_EQ(psc.patches.size(), 1u);
+  EXPECT_TRUE(psc.volumes.empty());
+  EXPECT_TRUE(validate(psc).ok());
+}
+
+TEST(Import, StlSoupIsWelded) {
+  ImportReport rep;
+  const Psc psc = import_surface(cad("sphere.stl"), {}, &rep);
+  EXPECT_EQ(psc.patches.size(), 1u);  // a smooth sphere: one patch, no curve
+  EXPECT_TRUE(psc.curves.empty());
+  EXPECT_EQ(psc.volumes.size(), 1u);
+  EXPECT_TRUE(validate(psc).ok());
+}
+
+TEST(Import, InsideOutInputIsTurnedOutward) {
+  // A tetrahedron listed with inward normals: the solid must still be behind
+  // every patch (volumes [-1, 0]) with outward-facing triangles.
+  const std::vector<Point3> pts = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const std::vector<std::array<int, 3>> inward = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+  const Psc psc = psc_from_triangles(pts, inward);
+  ASSERT_EQ(psc.volumes.size(), 1u);
+  EXPECT_TRUE(validate(psc).ok());
+  // Face z=0 must now run so its normal points to -z.
+  for (const Patch& p : psc.patches)
+    for (const auto& t : p.triangles)
+      if (pts[t[0]][2] == 0 && pts[t[1]][2] == 0 && pts[t[2]][2] == 0) {
+        const Point3 &a = pts[t[0]], &b = pts[t[1]], &c = pts[t[2]];
+        const double nz = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        EXPECT_LT(nz, 0);
+      }
+}
+
+TEST(Import, AngleThresholdControlsFeatures) {
+  ImportOptions loose;
+  loose.angle_deg = 100;  // the cube's 90-degree edges are no longer sharp
+  const Psc psc = import_surface(cad("cube.off"), loose);
+  EXPECT_EQ(psc.patches.size(), 1u);
+  EXPECT_TRUE(psc.curves.empty());
+}
+
+}  // namespace
+}  // namespace delpsc

@@ -1,0 +1,156 @@
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "psc/errors.h"
+#include "psc/mesh_io.h"
+
+namespace delpsc {
+namespace {
+
+// Two tetrahedra sharing a face, with its boundary as patch triangles, one
+// curve edge and a corner: every cell kind once.
+StratifiedMesh small_mesh() {
+  StratifiedMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1.0 / 3.0}};
+  m.weights = {0.25, 0.125, 0, 0, 0};
+  m.point_dimension = {0, 1, 2, 2, 3};
+  m.corners = {{0, 0}};
+  m.edges = {{{0, 1}, 0}};
+  m.triangles = {{{0, 1, 3}, 2}, {{1, 2, 3}, 1}};
+  m.tets = {{{0, 1, 2, 3}, 0}, {{0, 2, 1, 4}, 0}};
+  return m;
+}
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void expect_same(const StratifiedMesh& a, const StratifiedMesh& b, bool weights) {
+  EXPECT_EQ(a.points, b.points);
+  if (weights) {
+    EXPECT_EQ(a.weights, b.weights);
+  }
+  EXPECT_EQ(a.point_dimension, b.point_dimension);
+  ASSERT_EQ(a.corners.size(), b.corners.size());
+  EXPECT_EQ(a.corners[0].vertex, b.corners[0].vertex);
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  EXPECT_EQ(a.edges[0].v, b.edges[0].v);
+  EXPECT_EQ(a.edges[0].curve, b.edges[0].curve);
+  ASSERT_EQ(a.triangles.size(), b.triangles.size());
+  for (size_t i = 0; i < a.triangles.size(); ++i) {
+    EXPECT_EQ(a.triangles[i].v, b.triangles[i].v);
+    EXPECT_EQ(a.triangles[i].patch, b.triangles[i].patch);
+  }
+  ASSERT_EQ(a.tets.size(), b.tets.size());
+  for (size_t i = 0; i < a.tets.size(); ++i) {
+    EXPECT_EQ(a.tets[i].v, b.tets[i].v);
+    EXPECT_EQ(a.tets[i].volume, b.tets[i].volume);
+  }
+}
+
+TEST(MeshIo, VtuRoundTripKeepsEverything) {
+  const std::string path = temp_path("round.vtu");
+  write_mesh(small_mesh(), path);
+  const StratifiedMesh back = read_mesh(path);
+  EXPECT_TRUE(back.has_weights);
+  EXPECT_TRUE(back.labels_trusted);
+  expect_same(small_mesh(), back, true);
+}
+
+TEST(MeshIo, MeditRoundTripKeepsAllButWeights) {
+  const std::string path = temp_path("round.mesh");
+  write_mesh(small_mesh(), path);
+  const StratifiedMesh back = read_mesh(path);
+  EXPECT_FALSE(back.has_weights);
+  EXPECT_TRUE(back.labels_trusted);  // we wrote it
+  expect_same(small_mesh(), back, false);
+}
+
+TEST(MeshIo, WritesAreDeterministic) {
+  for (const char* ext : {".vtu", ".mesh"}) {
+    const std::string a = temp_path(std::string("det-a") + ext), b = temp_path(std::string("det-b") + ext);
+    write_mesh(small_mesh(), a);
+    write_mesh(small_mesh(), b);
+    EXPECT_EQ(slurp(a), slurp(b)) << ext;
+  }
+}
+
+TEST(MeshIo, ForeignMeditIsReadWithUntrustedLabels) {
+  const std::string path = temp_path("foreign.mesh");
+  std::ofstream(path) << "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+                         "Triangles\n1\n1 2 3 7\nTetrahedra\n1\n1 2 3 4 1\nEnd\n";
+  const StratifiedMesh m = read_mesh(path);
+  EXPECT_FALSE(m.labels_trusted);
+  EXPECT_FALSE(m.has_weights);
+  EXPECT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.point_dimension[0], -1);
+}
+
+struct BadFile {
+  const char* name;
+  const char* content;
+  const char* says;
+};
+
+TEST(MeshIo, MalformedFilesAreRejectedWithAReason) {
+  const BadFile cases[] = {
+      {"empty.mesh", "", "empty"},
+      {"truncated.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n3\n0 0 0 0\n1 0", "file ends"},
+      {"badindex.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nTriangles\n1\n1 2 3 1\nEnd\n",
+       "uses vertex 2, but there are 1 vertices"},
+      {"nan.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\nnan 0 0 0\nEnd\n", "not finite"},
+      {"noend.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\n", "without 'End'"},
+      {"word.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\nthree\n", "must be an integer"},
+      {"garbage.vtu", "this is not xml at all", "not a readable VTK unstructured grid"},
+      {"empty.vtu", "", "empty"},
+  };
+  for (const BadFile& c : cases) {
+    const std::string path = temp_path(c.name);
+    std::ofstream(path) << c.content;
+    try {
+      read_mesh(path);
+      ADD_FAILURE() << c.name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+}
+
+TEST(MeshIo, TruncatedVtuIsRejected) {
+  const std::string good = temp_path("whole.vtu");
+  write_mesh(small_mesh(), good);
+  const std::string text = slurp(good);
+  const std::string cut = temp_path("cut.vtu");
+  std::ofstream(cut, std::ios::binary) << text.substr(0, text.size() / 2);
+  EXPECT_THROW(read_mesh(cut), InputError);
+}
+
+TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
+  const std::string path = temp_path("out.stl");
+  EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+TEST(MeshIo, FailedWriteLeavesNoFile) {
+  const std::string path = "/nonexistent-dir/out.vtu";
+  EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
+  EXPECT_FALSE(std::ifstream(path).good());
+}
+
+TEST(MeshIo, SummaryCountsPerElement) {
+  const auto s = mesh_summary(small_mesh());
+  EXPECT_EQ(s["triangles"], 2);
+  EXPECT_EQ(s["tetrahedra_per_volume"]["0"], 2);
+  EXPECT_EQ(s["weighted_points"], 2);
+}
+
+}  // namespace
+}  // namespace delpsc
