@@ -121,3 +121,34 @@ TEST(Import, AngleThresholdControlsFeatures) {
 
 }  // namespace
 }  // namespace delpsc
+
+namespace delpsc {
+namespace {
+
+TEST(Import, ObjAndPlyReadTheSameCube) {
+  const std::string dir = ::testing::TempDir();
+  {
+    std::ofstream obj(dir + "/cube.obj");
+    obj << "# a unit cube\n";
+    for (int i = 0; i < 8; ++i) obj << "v " << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << "\n";
+    obj << "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n";  // quads, 1-based
+  }
+  {
+    std::ofstream ply(dir + "/cube.ply");
+    ply << "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+           "element face 6\nproperty list uchar int vertex_indices\nend_header\n";
+    for (int i = 0; i < 8; ++i) ply << (i & 1) << " " << ((i >> 1) & 1) << " " << ((i >> 2) & 1) << "\n";
+    ply << "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  }
+  for (const char* file : {"/cube.obj", "/cube.ply"}) {
+    const Psc psc = import_surface(dir + file);
+    EXPECT_EQ(psc.corners.size(), 8u) << file;
+    EXPECT_EQ(psc.curves.size(), 12u) << file;
+    EXPECT_EQ(psc.patches.size(), 6u) << file;
+    EXPECT_EQ(psc.volumes.size(), 1u) << file;
+    EXPECT_TRUE(validate(psc).ok()) << file;
+  }
+}
+
+}  // namespace
+}  // namespace delpsc
