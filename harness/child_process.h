@@ -1,0 +1,35 @@
+// Running a program as a child process under a time and memory limit, and
+// measuring it. A crash, a hang or an out-of-memory child is an outcome to
+// report, never the end of the caller.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace delpsc {
+
+struct ChildLimits {
+  double seconds = 0;    // wall-clock limit; 0 = none. The child is killed past it.
+  long memory_mb = 0;    // address-space limit (RLIMIT_AS); 0 = none
+};
+
+struct ChildResult {
+  enum class Outcome { Exited, Crashed, TimedOut, NotStarted };
+  Outcome outcome = Outcome::NotStarted;
+  int exit_code = -1;     // when Exited
+  int signal = 0;         // when Crashed (or killed after the time limit)
+  double seconds = 0;     // wall clock
+  long peak_rss_kb = 0;   // the child's maximum resident set size
+  std::string out;        // its standard output
+  std::string err;        // its standard error
+  // "exited 0", "crashed (signal 11)", "timed out after 30 s", ...
+  std::string describe() const;
+};
+
+// Runs argv[0] (searched on PATH) with argv, in `workdir` when not empty,
+// with standard input closed. Never throws for what the child does; throws
+// std::runtime_error only if fork itself fails.
+ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& limits = {},
+                      const std::string& workdir = "");
+
+}  // namespace delpsc

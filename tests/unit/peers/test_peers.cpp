@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "peers/cgal_mesh3.h"
+#include "peers/tetgen.h"
+#include "support/cube_fixture.h"
+
+namespace delpsc {
+namespace {
+
+bool inside_unit_cube(const Point3& p) {
+  for (double c : p)
+    if (c < -1e-9 || c > 1 + 1e-9) return false;
+  return true;
+}
+
+TEST(Tetgen, MeshesTheCubeAndKeepsPatchMarkers) {
+  const PeerRun run = run_tetgen_on_psc(testing::unit_cube_psc(), {});
+  ASSERT_TRUE(run.ok) << run.message;
+  EXPECT_NE(run.command.find("-pq2"), std::string::npos) << run.command;
+  EXPECT_GT(run.mesh.tets.size(), 0u);
+  EXPECT_FALSE(run.mesh.has_weights);
+  EXPECT_FALSE(run.mesh.labels_trusted);
+  for (const Point3& p : run.mesh.points) EXPECT_TRUE(inside_unit_cube(p));
+  for (const auto& t : run.mesh.triangles) {
+    EXPECT_GE(t.patch, 0);
+    EXPECT_LT(t.patch, 6);
+  }
+}
+
+TEST(Tetgen, PreservedSurfaceStaysAsGiven) {
+  // The cube's own 12 triangles as a "surface output": -Y keeps them.
+  StratifiedMesh surface;
+  const Psc cube = testing::unit_cube_psc();
+  surface.points = cube.vertices;
+  for (size_t p = 0; p < cube.patches.size(); ++p)
+    for (const auto& t : cube.patches[p].triangles) surface.triangles.push_back({t, static_cast<int>(p)});
+  const PeerRun run = run_tetgen_on_surface(surface, {});
+  ASSERT_TRUE(run.ok) << run.message;
+  EXPECT_EQ(run.mesh.triangles.size(), 12u);
+}
+
+TEST(Tetgen, FailureIsReportedNotThrown) {
+  TetgenOptions options;
+  options.binary = "/nonexistent/tetgen";
+  const PeerRun run = run_tetgen_on_psc(testing::unit_cube_psc(), options);
+  EXPECT_FALSE(run.ok);
+  EXPECT_NE(run.message.find("could not start"), std::string::npos) << run.message;
+}
+
+TEST(CgalMesh3, MeshesTheCubeWithFeatures) {
+  const PeerRun run = run_cgal_mesh3(testing::unit_cube_psc(), CgalMesh3Options::matched(0.3, 2.0));
+  ASSERT_TRUE(run.ok) << run.message;
+  EXPECT_GT(run.mesh.tets.size(), 10u);
+  EXPECT_GT(run.mesh.edges.size(), 12u);  // the 12 cube edges, split
+  EXPECT_EQ(run.mesh.corners.size(), 8u);
+  for (const Point3& p : run.mesh.points) EXPECT_TRUE(inside_unit_cube(p));
+}
+
+TEST(CgalMesh3, RefusesAnOpenSurface) {
+  Psc open = testing::unit_cube_psc();
+  open.volumes.clear();
+  for (Patch& p : open.patches) p.volumes = {-1, -1};
+  const PeerRun run = run_cgal_mesh3(open, {});
+  EXPECT_FALSE(run.ok);
+  EXPECT_NE(run.message.find("one closed volume"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace delpsc
