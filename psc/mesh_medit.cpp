@@ -62,7 +62,12 @@ void write_section_header(std::FILE* f, const char* name, size_t count) {
 void write_medit(const StratifiedMesh& mesh, const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw InputError("output-writable", path, "cannot open " + path + " for writing");
-  std::fprintf(f, "MeshVersionFormatted 2\n%s v1 (refs are element id + 1)\nDimension 3\n", kSignature);
+  // Only labels that are ours get the signature; a peer's output written
+  // here stays foreign, so the checkers still assign its cells by geometry.
+  if (mesh.labels_trusted)
+    std::fprintf(f, "MeshVersionFormatted 2\n%s v1 (refs are element id + 1)\nDimension 3\n", kSignature);
+  else
+    std::fprintf(f, "MeshVersionFormatted 2\n# labels from another mesher, written by delpsc\nDimension 3\n");
   write_section_header(f, "Vertices", mesh.points.size());
   for (size_t i = 0; i < mesh.points.size(); ++i) {
     const Point3& p = mesh.points[i];

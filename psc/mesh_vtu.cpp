@@ -4,6 +4,7 @@
 #include <vtkCellType.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
@@ -83,6 +84,11 @@ void write_vtu(const StratifiedMesh& mesh, const std::string& path) {
   for (const auto& t : mesh.tets) add(VTK_TETRA, t.v.data(), 4, 3, t.volume);
   grid->GetCellData()->AddArray(cdim);
   grid->GetCellData()->AddArray(element);
+  // Whether `element` holds this project's ids or another mesher's guesses.
+  vtkNew<vtkIntArray> trusted;
+  trusted->SetName("labels_trusted");
+  trusted->InsertNextValue(mesh.labels_trusted ? 1 : 0);
+  grid->GetFieldData()->AddArray(trusted);
 
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   vtkNew<ErrorCatcher> errors;
@@ -129,7 +135,8 @@ StratifiedMesh read_vtu(const std::string& path) {
 
   auto* cdim = grid->GetCellData()->GetArray("dimension");
   auto* element = grid->GetCellData()->GetArray("element");
-  mesh.labels_trusted = cdim != nullptr && element != nullptr;
+  auto* trusted = grid->GetFieldData() ? grid->GetFieldData()->GetArray("labels_trusted") : nullptr;
+  mesh.labels_trusted = cdim != nullptr && element != nullptr && (!trusted || trusted->GetTuple1(0) != 0);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
     grid->GetCellPoints(c, ids);

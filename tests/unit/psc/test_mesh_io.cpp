@@ -83,6 +83,16 @@ TEST(MeshIo, WritesAreDeterministic) {
   }
 }
 
+TEST(MeshIo, ForeignLabelsStayForeignThroughOurWriters) {
+  StratifiedMesh m = small_mesh();
+  m.labels_trusted = false;
+  for (const char* name : {"foreign-out.vtu", "foreign-out.mesh"}) {
+    const std::string path = temp_path(name);
+    write_mesh(m, path);
+    EXPECT_FALSE(read_mesh(path).labels_trusted) << name;
+  }
+}
+
 TEST(MeshIo, ForeignMeditIsReadWithUntrustedLabels) {
   const std::string path = temp_path("foreign.mesh");
   std::ofstream(path) << "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
