@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(delpsc VERSION 0.1.0 LANGUAGES CXX)
+project(delpsc VERSION 0.1.0 LANGUAGES C CXX)  # C: for FindMPI, which Debian's VTK needs
 
 # Release by default: the mesher and checkers are numeric code that is slow unoptimised.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -30,7 +30,10 @@ endfunction()
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+# Debian's VTK links its mpi module against MPI::MPI_C: find it first.
+find_package(MPI COMPONENTS C)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOImage
+  RenderingCore RenderingOpenGL2 InteractionStyle)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 

@@ -4,7 +4,8 @@ add_executable(delpsc
   cmd_import.cpp
   cmd_info.cpp
   cmd_peer.cpp
+  cmd_render.cpp
 )
 target_include_directories(delpsc PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(delpsc PRIVATE delpsc_psc delpsc_peers CLI11::CLI11)
+target_link_libraries(delpsc PRIVATE delpsc_psc delpsc_peers delpsc_reports CLI11::CLI11)
 delpsc_warnings(delpsc)

@@ -15,5 +15,6 @@ using Action = std::function<int()>;
 void add_import_command(CLI::App& app, Action& action);
 void add_info_command(CLI::App& app, Action& action);
 void add_peer_command(CLI::App& app, Action& action);
+void add_render_command(CLI::App& app, Action& action);
 
 }  // namespace delpsc::cli
