@@ -9,3 +9,6 @@ add_executable(delpsc
 target_include_directories(delpsc PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc PRIVATE delpsc_psc delpsc_peers delpsc_reports CLI11::CLI11)
 delpsc_warnings(delpsc)
+# delpsc generate (generators/)
+target_sources(delpsc PRIVATE cmd_generate.cpp)
+target_link_libraries(delpsc PRIVATE delpsc_generators)
