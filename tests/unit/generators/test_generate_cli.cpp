@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "generators/generators.h"
 #include "psc/psc_json.h"
 #include "psc/validate.h"
@@ -14,6 +16,8 @@ namespace delpsc {
 namespace {
 
 const std::string kBin = DELPSC_BINARY;
+// Per-process names: several worktrees may run this suite at once.
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/" + std::to_string(::getpid()) + "-" + name; }
 
 TEST(GenerateCommand, ListShowsFamiliesAndRanges) {
   const auto r = testing::run_command(kBin + " generate --list");
@@ -23,11 +27,11 @@ TEST(GenerateCommand, ListShowsFamiliesAndRanges) {
 }
 
 TEST(GenerateCommand, WritesAValidDeterministicFile) {
-  const std::string a = ::testing::TempDir() + "/gen-a.psc.json", b = ::testing::TempDir() + "/gen-b.psc.json";
+  const std::string a = temp("gen-a.psc.json"), b = temp("gen-b.psc.json");
   const std::string cmd = kBin + " generate book --seed 5 --set pages=4 --set jitter=0.3 -o ";
   const auto r = testing::run_command(cmd + a);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("5 patches"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 patches, 0 volumes"), std::string::npos) << r.out;
   ASSERT_EQ(testing::run_command(cmd + b).exit_code, 0);
   EXPECT_EQ(testing::slurp(a), testing::slurp(b));
   const Psc psc = read_psc_json(a);
@@ -36,7 +40,7 @@ TEST(GenerateCommand, WritesAValidDeterministicFile) {
 }
 
 TEST(GenerateCommand, BadRequestsExitWithTwoAndWriteNothing) {
-  const std::string out = ::testing::TempDir() + "/gen-bad.psc.json";
+  const std::string out = temp("gen-bad.psc.json");
   std::remove(out.c_str());
   for (const std::string& args : std::vector<std::string>{"generate no-such-family -o " + out, "generate wedge --set angle_deg=0.1 -o " + out,
                                  "generate wedge --set bogus=1 -o " + out, "generate wedge --set angle_deg -o " + out,
