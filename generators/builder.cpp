@@ -139,8 +139,12 @@ ExtrudeResult extrude(Builder& b, const ExtrudeSpec& spec, int volume) {
     hole_top.push_back(rings.back());
   }
   const int h = static_cast<int>(spec.holes.size());
-  r.bottom_cap = b.patch(triangulate_planar(b.points(), r.bottom, hole_bottom, {0, 0, -1}), -1, volume, {1, h, 0},
-                         h + 1);
+  std::vector<int> seg_points;
+  for (const auto& s : spec.bottom_segments) seg_points.insert(seg_points.end(), s.begin(), s.end());
+  std::sort(seg_points.begin(), seg_points.end());
+  seg_points.erase(std::unique(seg_points.begin(), seg_points.end()), seg_points.end());
+  r.bottom_cap = b.patch(triangulate_planar(b.points(), r.bottom, hole_bottom, {0, 0, -1}, seg_points, spec.bottom_segments),
+                         -1, volume, {1, h, 0}, h + 1);
   r.top_cap = b.patch(triangulate_planar(b.points(), r.top, hole_top, {0, 0, 1}), -1, volume, {1, h, 0}, h + 1);
   return r;
 }

@@ -105,6 +105,9 @@ struct ExtrudeSpec {
   std::vector<std::vector<P2>> holes;  // each counter-clockwise, inside outer, disjoint
   double z0 = 0, z1 = 1;
   int wall_layers = 2;  // rings of vertices along each hole wall, minus one
+  // Extra edges forced into the bottom cap (e.g. where a fin stands on it),
+  // between existing vertices on the plane z0, inside the cap.
+  std::vector<std::array<int, 2>> bottom_segments;
 };
 struct ExtrudeResult {
   std::vector<int> bottom, top;  // vertex ids of the outer polygon's corners

@@ -27,8 +27,10 @@ std::vector<ConvexFace> box_faces(Builder& b, std::map<Point3, int>& vertex_of, 
           {{v(1, 0, 0), v(1, 1, 0), v(1, 1, 1), v(1, 0, 1)}, -1, volume}};
 }
 
-// A cube [-1,1]^3 with k disks floating inside it: each disk is a patch with
-// the cube's volume on both sides and a closed boundary curve.
+// A cube [-1,1]^3 with fins inside its volume (patches with the cube's volume
+// on both sides): k disks floating inside, each with a closed boundary curve,
+// and `standing` rectangles standing on the bottom face along a curve drawn
+// inside that face.
 Psc make_fin(Rng& rng, const Params& p, const std::string& name) {
   Builder b(name);
   const int vol = b.volume("cube", {1, 0, 0, 0});
@@ -36,13 +38,28 @@ Psc make_fin(Rng& rng, const Params& p, const std::string& name) {
   spec.outer = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   spec.z0 = -1;
   spec.z1 = 1;
+  const int standing = p.integer("standing");
+  std::vector<std::array<int, 4>> stand;  // base a, base b, top b, top a
+  for (int i = 0; i < standing; ++i) {
+    const double y = standing == 1 ? rng.uniform(-0.3, 0.3) : -0.5 + i + rng.uniform(-0.2, 0.2);
+    const double x0 = rng.uniform(-0.8, -0.3), x1 = rng.uniform(0.3, 0.8), top = -1 + rng.uniform(0.2, 0.35);
+    stand.push_back({b.vertex({x0, y, -1}), b.vertex({x1, y, -1}), b.vertex({x1, y, top}), b.vertex({x0, y, top})});
+    spec.bottom_segments.push_back({stand.back()[0], stand.back()[1]});
+  }
   extrude(b, spec, vol);
+  for (const auto& q : stand) {
+    for (int c : q) b.corner(c);
+    for (int e = 0; e < 4; ++e) b.curve({q[e], q[(e + 1) % 4]}, false);
+    b.disk_patch({Tri{q[0], q[1], q[2]}, Tri{q[0], q[2], q[3]}}, vol, vol);
+  }
   const int k = p.integer("fins"), nr = p.integer("rings"), m = p.integer("around");
   const double r = p.num("radius");
-  const double spacing = 1.6 / k;
+  // Floating fins stay above the standing ones (which reach z = -0.65).
+  const double lo = standing > 0 ? -0.4 : -0.8;
+  const double spacing = (0.8 - lo) / std::max(k, 1);
   const double max_tilt = std::asin(std::min(1.0, 0.8 * spacing / 2 / r));
   for (int i = 0; i < k; ++i) {
-    const Point3 c{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), -0.8 + spacing * (i + 0.5)};
+    const Point3 c{rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), lo + spacing * (i + 0.5)};
     const double tilt = rng.uniform(0, max_tilt), az = rng.uniform(0, 2 * kPi);
     // Disk axes: e1 horizontal, e2 tilted out of the xy-plane.
     const Point3 e1{std::cos(az), std::sin(az), 0};
@@ -154,8 +171,9 @@ Psc make_sheets(Rng& rng, const Params& p, const std::string& name) {
 }  // namespace
 
 void register_nonmanifold_families(std::vector<FamilyEntry>& out) {
-  out.push_back({{"fin", "non-manifold", "a cube with k disks (fins) floating inside its volume",
-                  {{"fins", 1, 1, 3, true, "number of fins"},
+  out.push_back({{"fin", "non-manifold", "a cube with fins inside its volume: floating disks and rectangles standing on its floor",
+                  {{"fins", 1, 0, 3, true, "number of disks floating inside"},
+                   {"standing", 1, 0, 2, true, "number of rectangles standing on the bottom face"},
                    {"radius", 0.6, 0.1, 0.7, false, "fin radius"},
                    {"rings", 3, 1, 16, true, "rings of vertices per fin"},
                    {"around", 16, 6, 64, true, "segments of each fin's boundary circle"}}},
