@@ -8,6 +8,7 @@ add_library(delpsc_generators
   nonmanifold.cpp
   smooth.cpp
   polyhedral.cpp
+  composite.cpp
 )
 target_include_directories(delpsc_generators PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc_generators PUBLIC delpsc_psc PRIVATE CGAL::CGAL)

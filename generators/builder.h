@@ -187,5 +187,6 @@ void register_small_angle_families(std::vector<FamilyEntry>& out);
 void register_nonmanifold_families(std::vector<FamilyEntry>& out);
 void register_smooth_families(std::vector<FamilyEntry>& out);
 void register_polyhedral_families(std::vector<FamilyEntry>& out);
+void register_composite_families(std::vector<FamilyEntry>& out);
 
 }  // namespace delpsc::gen

@@ -51,6 +51,32 @@ Psc generate_psc(const std::string& name, std::uint64_t seed, const ParamValues&
 // Parses "key=value" into overrides (throws InputError "generator-param").
 void parse_param_assignment(const std::string& text, ParamValues& overrides);
 
+// One reproducible generator call: what fuzzing draws, shrinks and reports.
+struct GeneratorCase {
+  std::string family;
+  std::uint64_t seed = 1;
+  ParamValues params;  // overrides; every value inside its range
+};
+
+// A case from `seed`: a family drawn from `families` (all families when empty;
+// "composite" only if named), each parameter uniform in its range (integers
+// rounded). Parameters named in `fineness_caps` are clamped to at most the
+// given value, so fuzzing can keep triangulations small.
+GeneratorCase random_generator_case(std::uint64_t seed, const std::vector<std::string>& families = {},
+                                    const ParamValues& fineness_caps = {});
+
+// Runs generate_psc on the case.
+Psc generate_case(const GeneratorCase& c);
+
+// The command that reproduces the case: "delpsc generate wedge --seed 3 --set angle_deg=4.5".
+std::string generator_command(const GeneratorCase& c);
+
+// Places PSCs side by side along x (each shifted so boxes are apart by `gap`
+// times the largest diagonal) and merges them into one PSC: indices renumbered,
+// `expected` concatenated, complex Betti numbers added. Every input must carry
+// `expected`.
+Psc combine_side_by_side(const std::vector<Psc>& parts, const std::string& name, double gap = 0.25);
+
 // A human-readable table of families and parameters with their ranges.
 std::string describe_generator_families();
 

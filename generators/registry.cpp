@@ -16,6 +16,7 @@ const std::vector<gen::FamilyEntry>& entries() {
     gen::register_nonmanifold_families(t);
     gen::register_smooth_families(t);
     gen::register_polyhedral_families(t);
+    gen::register_composite_families(t);
     return t;
   }();
   return table;

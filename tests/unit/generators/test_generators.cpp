@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "generators/generators.h"
 #include "psc/errors.h"
@@ -273,6 +274,43 @@ TEST(Generators, RejectsBadRequests) {
   EXPECT_EQ(v["pages"], 4);
   EXPECT_THROW(parse_param_assignment("pages", v), InputError);
   EXPECT_THROW(parse_param_assignment("pages=four", v), InputError);
+}
+
+}  // namespace
+}  // namespace delpsc
+
+namespace delpsc {
+namespace {
+
+// A small fuzz of the generators themselves: random families and parameters.
+TEST(Generators, RandomCasesAreValidAndReproducible) {
+  const ParamValues caps = {{"cells", 24}, {"cells_per_tube", 3}, {"nu", 48}, {"nv", 24}, {"rings", 8},
+                            {"around", 24}, {"grid", 12}, {"subdivision", 8}};
+  std::set<std::string> seen;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const GeneratorCase c = random_generator_case(seed, {}, caps);
+    seen.insert(c.family);
+    EXPECT_EQ(c.family, random_generator_case(seed, {}, caps).family);
+    check_case(c.family, c.seed, c.params);
+    // The reproduce command carries every parameter exactly.
+    std::istringstream words(generator_command(c));
+    std::string w;
+    ParamValues parsed;
+    while (words >> w)
+      if (w == "--set" && words >> w) parse_param_assignment(w, parsed);
+    EXPECT_EQ(parsed, c.params) << generator_command(c);
+  }
+  EXPECT_GE(seen.size(), 10u);
+  EXPECT_FALSE(seen.count("composite"));
+}
+
+TEST(Generators, SideBySideAddsTheTruth) {
+  const Psc a = generate_psc("torus", 1, {{"solid", 0}}), b = generate_psc("book", 1);
+  const Psc ab = combine_side_by_side({a, b}, "pair");
+  EXPECT_TRUE(validate(ab).ok());
+  EXPECT_EQ(ab.patches.size(), a.patches.size() + b.patches.size());
+  EXPECT_EQ(*ab.expected->complex_betti, (std::vector<int>{2, 2, 1, 0}));
+  EXPECT_LT(bounding_box(a.vertices).max[0], bounding_box({ab.vertices.begin() + a.vertices.size(), ab.vertices.end()}).min[0]);
 }
 
 }  // namespace
