@@ -94,7 +94,7 @@ namespace {
 const std::vector<std::string>& composable() {
   static const std::vector<std::string> names = {
       "wedge", "cone", "fan", "thin-slab", "sharp-corner", "book", "fin", "multi-volume", "touching", "sheets",
-      "torus", "ellipsoid", "nested", "box", "box-with-holes", "extruded-polygon", "convex-polytope", "part"};
+      "torus", "ellipsoid", "nested", "band", "box", "box-with-holes", "extruded-polygon", "convex-polytope", "part"};
   return names;
 }
 

@@ -205,6 +205,46 @@ Psc make_nested(Rng& rng, const Params& p, const std::string& name) {
   return b.finish();
 }
 
+// A band around a circle with k half-twists, bounding no volume: k odd gives
+// a non-orientable Moebius band with one boundary curve (knotted for k = 3),
+// k even an orientable annulus with two.
+Psc make_band(Rng& rng, const Params& p, const std::string& name) {
+  Builder b(name);
+  const int k = p.integer("half_twists"), nu = p.integer("nu"), nv = p.integer("nv");
+  const double w = p.num("width");
+  std::vector<std::vector<int>> g(nu, std::vector<int>(nv + 1));
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j <= nv; ++j) {
+      const double u = 2 * kPi * i / nu, v = w * (2.0 * j / nv - 1);
+      const double r = 1 + v * std::cos(k * u / 2);
+      g[i][j] = b.vertex({r * std::cos(u), r * std::sin(u), v * std::sin(k * u / 2)});
+    }
+  // Column after i; past the seam an odd twist flips the band across.
+  auto next = [&](int i, int j) { return i + 1 < nu ? g[i + 1][j] : g[0][k % 2 ? nv - j : j]; };
+  std::vector<Tri> tris;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      tris.push_back({g[i][j], next(i, j), next(i, j + 1)});
+      tris.push_back({g[i][j], next(i, j + 1), g[i][j + 1]});
+    }
+  std::vector<int> edge0, edge1;
+  for (int i = 0; i < nu; ++i) {
+    edge0.push_back(g[i][0]);
+    edge1.push_back(g[i][nv]);
+  }
+  if (k % 2) {
+    edge0.insert(edge0.end(), edge1.begin(), edge1.end());
+    b.curve(edge0, true);
+  } else {
+    b.curve(edge0, true);
+    b.curve(edge1, true);
+  }
+  b.patch(std::move(tris), -1, -1, {1, 1, 0}, k % 2 ? 1 : 2, k % 2 == 0);
+  b.transform(Rotation::random(rng));
+  b.complex_betti({1, 1, 0, 0});
+  return b.finish();
+}
+
 }  // namespace
 
 void register_smooth_families(std::vector<FamilyEntry>& out) {
@@ -231,6 +271,13 @@ void register_smooth_families(std::vector<FamilyEntry>& out) {
                    {"ratio", 0.3, 0.15, 0.35, false, "tube radius over major radius"},
                    {"cells_per_tube", 3, 2, 8, true, "grid cells per tube radius (triangulation fineness)"}}},
                  make_genus});
+  out.push_back({{"band", "smooth",
+                  "a band with k half-twists bounding no volume: odd k a non-orientable Moebius band",
+                  {{"half_twists", 1, 0, 3, true, "half-twists (odd: non-orientable, one boundary curve)"},
+                   {"width", 0.3, 0.05, 0.6, false, "half-width of the band (the core circle has radius 1)"},
+                   {"nu", 64, 12, 192, true, "segments around"},
+                   {"nv", 4, 1, 16, true, "segments across"}}},
+                 make_band});
   out.push_back({{"nested", "non-manifold", "a box with a sphere or torus inside (cavity, or a second volume)",
                   {{"inner", 0, 0, 1, true, "0: ellipsoid, 1: torus"},
                    {"inner_volume", 1, 0, 1, true, "1: the inner solid is a volume of its own"}}},
