@@ -46,6 +46,9 @@ int Builder::curve(std::vector<int> vertices, bool closed) {
   psc_.curves.push_back(std::move(c));
   ExpectedElement e;
   e.closed = closed;
+  // A closed curve, or an open one looping through one corner, is a circle.
+  const bool circle = closed || psc_.curves.back().vertices.front() == psc_.curves.back().vertices.back();
+  e.betti = circle ? std::vector<int>{1, 1} : std::vector<int>{1, 0};
   expected_.curves.push_back(e);
   return static_cast<int>(psc_.curves.size()) - 1;
 }

@@ -102,7 +102,13 @@ void check_expected(const Psc& psc, const std::string& what) {
   ASSERT_EQ(ex.curves.size(), psc.curves.size());
   ASSERT_EQ(ex.patches.size(), psc.patches.size());
   ASSERT_EQ(ex.volumes.size(), psc.volumes.size());
-  for (std::size_t c = 0; c < psc.curves.size(); ++c) EXPECT_EQ(ex.curves[c].closed, psc.curves[c].closed);
+  for (std::size_t c = 0; c < psc.curves.size(); ++c) {
+    EXPECT_EQ(ex.curves[c].closed, psc.curves[c].closed);
+    // A polyline is a path (b1 = 0) unless it closes up.
+    const auto& vs = psc.curves[c].vertices;
+    const bool circle = psc.curves[c].closed || vs.front() == vs.back();
+    EXPECT_EQ(ex.curves[c].betti, circle ? std::vector<int>({1, 1}) : std::vector<int>({1, 0})) << "curve:" << c;
+  }
 
   for (std::size_t p = 0; p < psc.patches.size(); ++p) {
     SCOPED_TRACE("patch:" + std::to_string(p));
