@@ -10,7 +10,9 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_polyhedron_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/make_mesh_3.h>
 
@@ -70,8 +72,18 @@ PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options) {
       if (front_is_inside) faces.push_back({std::size_t(t[0]), std::size_t(t[2]), std::size_t(t[1])});
       else faces.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
     }
+  // The domain dereferences a broken polyhedron without checking: refuse
+  // anything that is not one closed, oriented 2-manifold first.
+  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(faces)) {
+    run.message = "the PSC's triangles do not form one oriented 2-manifold polygon mesh, as the polyhedral domain needs";
+    return run;
+  }
   Polyhedron poly;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, poly);
+  if (!CGAL::is_closed(poly)) {
+    run.message = "the PSC's surface is not closed, as the polyhedral domain needs";
+    return run;
+  }
 
   const auto start = std::chrono::steady_clock::now();
   Domain domain(poly);

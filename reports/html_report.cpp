@@ -1,0 +1,197 @@
+#include "reports/html_report.h"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "psc/atomic_file.h"
+#include "reports/svg_plot.h"
+
+namespace delpsc {
+namespace {
+
+using nlohmann::json;
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string str(const json& j, const char* key, const std::string& fallback = "") {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
+}
+
+// One colour per outcome, shared by the grid and the case pages.
+std::string css_class(const std::string& status) {
+  if (status == "pass" || status == "ok") return "pass";
+  if (status == "fail" || status == "failed") return "fail";
+  if (status == "crash" || status == "timeout" || status == "error") return "broken";
+  if (status == "budget_exhausted") return "warn";
+  return "na";
+}
+
+const char* const kStyle = R"(<style>
+body{font-family:sans-serif;margin:1.5em;color:#222}
+table{border-collapse:collapse;font-size:13px}
+th,td{border:1px solid #bbb;padding:3px 7px;text-align:left}
+th{background:#eee}
+td.pass{background:#c8ecc8} td.fail{background:#f4b6b6} td.broken{background:#d9a0ff}
+td.warn{background:#ffe08a} td.na{background:#f2f2f2;color:#888}
+.figures{font-size:12px;color:#444} img{border:1px solid #ccc;margin:4px}
+code{background:#f4f4f4;padding:1px 3px}
+</style>)";
+
+std::vector<std::string> check_columns(const json& cases) {
+  // The checks in the order the checker lists them, then any others.
+  const std::vector<std::string> order = {"vertices", "manifold", "boundary", "topology", "tbp", "quality"};
+  std::set<std::string> seen;
+  for (const json& c : cases)
+    if (c.contains("checks"))
+      for (const auto& [name, _] : c["checks"].items()) seen.insert(name);
+  std::vector<std::string> cols;
+  for (const std::string& n : order)
+    if (seen.count(n)) cols.push_back(n);
+  for (const std::string& n : seen)
+    if (std::find(order.begin(), order.end(), n) == order.end()) cols.push_back(n);
+  return cols;
+}
+
+std::string case_page(const json& c) {
+  std::ostringstream h;
+  const std::string id = str(c, "id");
+  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>" << esc(id) << "</title>" << kStyle
+    << "</head><body>\n<p><a href=\"../index.html\">&larr; report</a></p>\n<h1>" << esc(id) << "</h1>\n"
+    << "<p>verdict: <b>" << esc(str(c, "verdict")) << "</b>" << (c.contains("why") ? " &mdash; " + esc(str(c, "why")) : "")
+    << "</p>\n<table><tr><th>source</th><td>" << esc(str(c, "source")) << "</td></tr>\n<tr><th>parameters</th><td><code>"
+    << esc(c.value("params", json::object()).dump()) << "</code></td></tr>\n";
+  if (c.contains("counts")) h << "<tr><th>counts</th><td><code>" << esc(c["counts"].dump()) << "</code></td></tr>\n";
+  for (const char* step : {"mesh", "verify"})
+    if (c.contains(step))
+      h << "<tr><th>" << step << "</th><td>" << esc(str(c[step], "describe")) << ", " << c[step].value("seconds", 0.0)
+        << " s, peak " << c[step].value("peak_rss_kb", 0L) / 1024 << " MiB<br><code>" << esc(str(c[step], "command"))
+        << "</code>" << (c[step].contains("stderr") ? "<pre>" + esc(str(c[step], "stderr")) + "</pre>" : "")
+        << "</td></tr>\n";
+  h << "</table>\n";
+  if (c.contains("mesh") && c["mesh"].contains("report"))
+    h << "<details><summary>mesher run report</summary><pre>" << esc(c["mesh"]["report"].dump(2)) << "</pre></details>\n";
+
+  if (c.contains("expectations")) {
+    h << "<h2>Expectations</h2><table><tr><th>what</th><th>found</th></tr>\n";
+    for (const json& e : c["expectations"])
+      h << "<tr><td class=\"" << (e.value("met", false) ? "pass" : "fail") << "\">" << esc(str(e, "what")) << "</td><td>"
+        << esc(e["found"].is_string() ? e["found"].get<std::string>() : e["found"].dump()) << "</td></tr>\n";
+    h << "</table>\n";
+  }
+  if (c.contains("pictures") && !c["pictures"].empty()) {
+    h << "<h2>Pictures</h2>\n";
+    for (const json& p : c["pictures"]) h << "<img src=\"" << esc(id + "/" + p.get<std::string>()) << "\" width=\"480\">\n";
+  }
+  if (c.contains("checks")) {
+    h << "<h2>Checks</h2>\n";
+    for (const auto& [name, check] : c["checks"].items()) {
+      const std::string status = str(check, "status");
+      h << "<h3>" << esc(name) << ": <span class=\"" << css_class(status) << "\">" << esc(status) << "</span> ("
+        << check.value("total_findings", 0) << " findings)</h3>\n";
+      if (check.contains("figures")) h << "<p class=\"figures\">" << esc(check["figures"].dump()) << "</p>\n";
+      if (check.contains("findings") && !check["findings"].empty()) {
+        h << "<table><tr><th>kind</th><th>element</th><th>simplex</th><th>message</th></tr>\n";
+        for (const json& f : check["findings"])
+          h << "<tr><td>" << esc(str(f, "kind")) << "</td><td>" << esc(str(f, "element")) << "</td><td>"
+            << esc(f.value("simplex", json::array()).dump()) << "</td><td>" << esc(str(f, "message")) << "</td></tr>\n";
+        h << "</table>\n";
+      }
+      if (check.contains("details")) {
+        for (const auto& [what, label] : std::map<std::string, std::string>{
+                 {"dihedral_deg", "dihedral angle (deg)"}, {"radius_edge", "radius-edge ratio"},
+                 {"triangle_angle_deg", "triangle angle (deg)"}}) {
+          const json& d = check["details"].value(what, json::object());
+          if (!d.contains("histogram")) continue;
+          const json& hist = d["histogram"];
+          h << svg_histogram(label + ": min " + std::to_string(d.value("min", 0.0)).substr(0, 6) + ", median " +
+                                 std::to_string(d.value("median", 0.0)).substr(0, 6),
+                             label, hist.value("from", 0.0), hist.value("to", 1.0),
+                             hist.value("counts", std::vector<long>{}));
+        }
+      }
+    }
+  }
+  h << "</body></html>\n";
+  return h.str();
+}
+
+}  // namespace
+
+json compare_results(const json& current, const json& previous) {
+  json out = {{"newly_failing", json::array()}, {"newly_fixed", json::array()}};
+  if (previous.is_null() || !previous.contains("cases")) return out;
+  out["previous"] = previous.value("created", "");
+  std::map<std::string, std::string> before;
+  for (const json& c : previous["cases"]) before[str(c, "id")] = str(c, "verdict");
+  for (const json& c : current.value("cases", json::array())) {
+    const auto it = before.find(str(c, "id"));
+    if (it == before.end()) continue;
+    const std::string now = str(c, "verdict");
+    if (it->second == "pass" && now != "pass") out["newly_failing"].push_back(str(c, "id"));
+    if (it->second != "pass" && now == "pass") out["newly_fixed"].push_back(str(c, "id"));
+  }
+  return out;
+}
+
+void write_html_report(const json& results, const json& comparison, const std::string& dir) {
+  const json cases = results.value("cases", json::array());
+  const std::vector<std::string> cols = check_columns(cases);
+  std::map<std::string, int> verdicts;
+  for (const json& c : cases) ++verdicts[str(c, "verdict")];
+
+  std::ostringstream h;
+  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>delpsc report</title>" << kStyle
+    << "</head><body>\n<h1>delpsc correctness report</h1>\n<p>" << esc(str(results, "created")) << " &middot; "
+    << cases.size() << " runs:";
+  for (const auto& [v, n] : verdicts) h << " <span>" << n << " " << esc(v) << "</span>";
+  h << "</p>\n<p class=\"figures\">versions: " << esc(results.value("versions", json::object()).dump())
+    << " &middot; selection: " << esc(results.value("selection", json::object()).dump()) << "</p>\n";
+  if (!comparison.is_null() && comparison.contains("previous")) {
+    h << "<p>Since the previous report (" << esc(str(comparison, "previous")) << "): newly failing: ";
+    for (const json& id : comparison["newly_failing"]) h << "<a href=\"cases/" << esc(id) << ".html\">" << esc(id) << "</a> ";
+    if (comparison["newly_failing"].empty()) h << "none";
+    h << "; newly fixed: ";
+    for (const json& id : comparison["newly_fixed"]) h << "<a href=\"cases/" << esc(id) << ".html\">" << esc(id) << "</a> ";
+    if (comparison["newly_fixed"].empty()) h << "none";
+    h << ".</p>\n";
+  }
+  if (results.contains("fuzz"))
+    h << "<p>fuzzing: <code>" << esc(results["fuzz"].dump()) << "</code></p>\n";
+  h << "<table id=\"grid\"><tr><th>case</th><th>params</th><th>verdict</th><th>mesh</th>";
+  for (const std::string& col : cols) h << "<th>" << esc(col) << "</th>";
+  h << "<th>points</th><th>tets</th><th>mesh s</th></tr>\n";
+  for (const json& c : cases) {
+    const std::string id = str(c, "id");
+    const std::string mesh_outcome = c.contains("mesh") ? str(c["mesh"], "outcome") : "n/a";
+    h << "<tr><td><a href=\"cases/" << esc(id) << ".html\">" << esc(str(c, "case")) << "</a></td><td>"
+      << esc(c.contains("params") ? str(c["params"], "name") : "") << "</td><td class=\"" << css_class(str(c, "verdict"))
+      << "\">" << esc(str(c, "verdict")) << "</td><td class=\"" << css_class(mesh_outcome) << "\">" << esc(mesh_outcome)
+      << "</td>";
+    for (const std::string& col : cols) {
+      const std::string status =
+          c.contains("checks") && c["checks"].contains(col) ? str(c["checks"][col], "status") : "not run";
+      h << "<td class=\"" << css_class(status) << "\">" << esc(status) << "</td>";
+    }
+    const json counts = c.value("counts", json::object());
+    h << "<td>" << counts.value("points", 0L) << "</td><td>" << counts.value("tetrahedra", 0L) << "</td><td>"
+      << (c.contains("mesh") ? std::to_string(c["mesh"].value("seconds", 0.0)).substr(0, 6) : "") << "</td></tr>\n";
+  }
+  h << "</table>\n</body></html>\n";
+  write_text_atomically(dir + "/index.html", h.str());
+  for (const json& c : cases) write_text_atomically(dir + "/cases/" + str(c, "id") + ".html", case_page(c));
+}
+
+}  // namespace delpsc

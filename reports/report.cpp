@@ -1,0 +1,211 @@
+#include "reports/report.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include <CGAL/version.h>
+
+#include "harness/child_process.h"
+#include "psc/atomic_file.h"
+#include "psc/errors.h"
+#include "reports/case_runner.h"
+#include "reports/html_report.h"
+#include "reports/manifest.h"
+
+#ifndef DELPSC_VERSION
+#define DELPSC_VERSION "unknown"
+#endif
+
+namespace delpsc {
+namespace {
+
+using nlohmann::json;
+
+std::string self_executable() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  return n > 0 ? std::string(buf, n) : "delpsc";
+}
+
+std::string now_text() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+void make_dirs(const std::string& path) {
+  std::string partial;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!partial.empty()) ::mkdir(partial.c_str(), 0755);
+    }
+    if (i < path.size()) partial += path[i];
+  }
+}
+
+std::string dirname_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash);
+}
+
+std::string basename_of(std::string path) {
+  while (path.size() > 1 && path.back() == '/') path.pop_back();
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
+// The newest other report beside out_dir (folders sort by their date names).
+json previous_results(const std::string& out_dir) {
+  std::string clean = out_dir;
+  while (clean.size() > 1 && clean.back() == '/') clean.pop_back();
+  const std::string parent = dirname_of(clean), self = basename_of(clean);
+  DIR* d = ::opendir(parent.c_str());
+  if (!d) return nullptr;
+  std::vector<std::string> names;
+  while (dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n != "." && n != ".." && n != self && n < self) names.push_back(n);
+  }
+  ::closedir(d);
+  std::sort(names.rbegin(), names.rend());
+  for (const std::string& n : names)
+    if (json j = read_json_file(parent + "/" + n + "/results.json"); !j.is_null()) return j;
+  return nullptr;
+}
+
+json versions() {
+  std::string tetgen = "?";
+  const ChildResult r = run_child({"dpkg-query", "-W", "-f=${Version}", "tetgen"});
+  if (r.outcome == ChildResult::Outcome::Exited && r.exit_code == 0) tetgen = r.out;
+  return {{"delpsc", DELPSC_VERSION}, {"cgal", CGAL_VERSION_STR}, {"tetgen", tetgen}};
+}
+
+void write_results(const json& results, const std::string& dir, const json& comparison) {
+  write_text_atomically(dir + "/results.json", results.dump(1) + "\n");
+  write_html_report(results, comparison, dir);
+}
+
+}  // namespace
+
+json verdict_summary(const json& cases) {
+  json s = json::object();
+  for (const json& c : cases) {
+    const std::string v = c.value("verdict", "?");
+    s[v] = s.value(v, 0) + 1;
+  }
+  return s;
+}
+
+json run_report(const ReportOptions& options) {
+  if (options.out_dir.empty()) throw InputError("report-output", "-o", "the report needs an output folder (-o DIR)");
+  if (options.jobs < 1) throw InputError("report-jobs", "--jobs", "--jobs must be at least 1");
+  const Manifest manifest = read_manifest(options.manifest);
+  const std::vector<CorpusCase> cases = select_cases(manifest, options.tags, options.shard);
+  make_dirs(options.out_dir + "/cases");
+
+  RunContext ctx;
+  ctx.delpsc_binary = options.delpsc_binary.empty() ? self_executable() : options.delpsc_binary;
+  ctx.report_dir = options.out_dir;
+  ctx.cad_dir = options.cad_dir;
+  ctx.manifest_dir = dirname_of(options.manifest);
+  ctx.render = options.render;
+
+  // Every (case, parameter set) is one run; workers take them in order and
+  // results land in their slot, so the output order never depends on timing.
+  std::vector<std::pair<const CorpusCase*, const ParamSet*>> runs;
+  for (const CorpusCase& c : cases)
+    for (const ParamSet& p : c.params) runs.push_back({&c, &p});
+  std::vector<json> records(runs.size());
+  std::atomic<size_t> next{0};
+  std::mutex print;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < runs.size();) {
+      records[i] = run_case(*runs[i].first, *runs[i].second, ctx);
+      std::lock_guard<std::mutex> lock(print);
+      std::cerr << "report: [" << i + 1 << "/" << runs.size() << "] " << records[i].value("id", "?") << ": "
+                << records[i].value("verdict", "?") << "\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < std::min<int>(options.jobs, std::max<size_t>(1, runs.size())); ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+
+  json results = {{"format", "delpsc-report"},
+                  {"version", 1},
+                  {"created", now_text()},
+                  {"versions", versions()},
+                  {"selection",
+                   {{"manifest", options.manifest},
+                    {"tags", options.tags},
+                    {"shard", std::to_string(options.shard[0]) + "/" + std::to_string(options.shard[1])}}},
+                  {"cases", records}};
+  if (options.fuzz_minutes > 0) {
+    const std::string fuzz_json = options.out_dir + "/fuzz.json";
+    ChildLimits limits;
+    limits.seconds = options.fuzz_minutes * 60 + 120;
+    const ChildResult r = run_child({ctx.delpsc_binary, "fuzz", "--minutes", std::to_string(options.fuzz_minutes),
+                                     "--json", fuzz_json},
+                                    limits);
+    json fuzz = read_json_file(fuzz_json);
+    results["fuzz"] = fuzz.is_null() ? json{{"outcome", r.describe()}, {"stderr", r.err.substr(0, 1000)}} : fuzz;
+  }
+  results["summary"] = verdict_summary(results["cases"]);
+  write_results(results, options.out_dir, compare_results(results, previous_results(options.out_dir)));
+  return results;
+}
+
+json merge_reports(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  make_dirs(out_dir + "/cases");
+  json merged = {{"format", "delpsc-report"}, {"version", 1}, {"created", now_text()}, {"cases", json::array()}};
+  json shards = json::array();
+  for (const std::string& dir : shard_dirs) {
+    const json part = read_json_file(dir + "/results.json");
+    if (part.is_null()) throw InputError("report-merge", dir, dir + " holds no readable results.json");
+    if (!merged.contains("versions")) merged["versions"] = part.value("versions", json::object());
+    shards.push_back(part.value("selection", json::object()));
+    for (const json& c : part["cases"]) {
+      merged["cases"].push_back(c);
+      // Pictures live in cases/<id>/: copy them beside the merged pages.
+      const std::string id = c.value("id", "");
+      if (c.contains("pictures") && dir != out_dir) {
+        make_dirs(out_dir + "/cases/" + id);
+        for (const json& p : c["pictures"]) {
+          std::ifstream src(dir + "/cases/" + id + "/" + p.get<std::string>(), std::ios::binary);
+          std::ofstream dst(out_dir + "/cases/" + id + "/" + p.get<std::string>(), std::ios::binary);
+          dst << src.rdbuf();
+        }
+      }
+    }
+  }
+  // Sort by id so that the merged report does not depend on the shard order.
+  std::vector<json> all = merged["cases"].get<std::vector<json>>();
+  std::sort(all.begin(), all.end(), [](const json& a, const json& b) { return a.value("id", "") < b.value("id", ""); });
+  merged["cases"] = all;
+  merged["selection"] = {{"merged_from", shards}};
+  merged["summary"] = verdict_summary(merged["cases"]);
+  write_results(merged, out_dir, compare_results(merged, previous_results(out_dir)));
+  return merged;
+}
+
+}  // namespace delpsc

@@ -1,0 +1,113 @@
+#include "reports/svg_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace delpsc {
+namespace {
+
+constexpr int kWidth = 380, kHeight = 220, kLeft = 50, kRight = 12, kTop = 26, kBottom = 40;
+const char* const kColors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+void frame(std::ostringstream& s, const std::string& title, const std::string& x_label, const std::string& y_label) {
+  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
+    << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+    << "<text x=\"" << kWidth / 2 << "\" y=\"16\" text-anchor=\"middle\" font-weight=\"bold\">" << escape(title)
+    << "</text>\n"
+    << "<line x1=\"" << kLeft << "\" y1=\"" << kHeight - kBottom << "\" x2=\"" << kWidth - kRight << "\" y2=\""
+    << kHeight - kBottom << "\" stroke=\"black\"/>\n"
+    << "<line x1=\"" << kLeft << "\" y1=\"" << kTop << "\" x2=\"" << kLeft << "\" y2=\"" << kHeight - kBottom
+    << "\" stroke=\"black\"/>\n"
+    << "<text x=\"" << (kLeft + kWidth - kRight) / 2 << "\" y=\"" << kHeight - 6 << "\" text-anchor=\"middle\">"
+    << escape(x_label) << "</text>\n";
+  if (!y_label.empty())
+    s << "<text x=\"12\" y=\"" << (kTop + kHeight - kBottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 12 "
+      << (kTop + kHeight - kBottom) / 2 << ")\">" << escape(y_label) << "</text>\n";
+}
+
+}  // namespace
+
+std::string svg_histogram(const std::string& title, const std::string& x_label, double from, double to,
+                          const std::vector<long>& counts) {
+  std::ostringstream s;
+  frame(s, title, x_label, "count");
+  const long top = counts.empty() ? 1 : std::max<long>(1, *std::max_element(counts.begin(), counts.end()));
+  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
+  const double bar_w = counts.empty() ? 0 : plot_w / counts.size();
+  for (size_t i = 0; i < counts.size(); ++i) {
+    const double h = plot_h * counts[i] / top;
+    s << "<rect x=\"" << fmt(kLeft + i * bar_w + 0.5) << "\" y=\"" << fmt(kHeight - kBottom - h) << "\" width=\""
+      << fmt(std::max(0.5, bar_w - 1)) << "\" height=\"" << fmt(h) << "\" fill=\"#6a8fc7\"><title>" << counts[i]
+      << "</title></rect>\n";
+  }
+  s << "<text x=\"" << kLeft << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">" << fmt(from)
+    << "</text>\n<text x=\"" << kWidth - kRight << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">"
+    << fmt(to) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kTop + 4 << "\" text-anchor=\"end\">" << top
+    << "</text>\n</svg>\n";
+  return s.str();
+}
+
+std::string svg_loglog(const std::string& title, const std::string& x_label, const std::string& y_label,
+                       const std::vector<Series>& series) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const Series& ser : series)
+    for (size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i)
+      if (ser.x[i] > 0 && ser.y[i] > 0) {
+        x0 = std::min(x0, std::log10(ser.x[i]));
+        x1 = std::max(x1, std::log10(ser.x[i]));
+        y0 = std::min(y0, std::log10(ser.y[i]));
+        y1 = std::max(y1, std::log10(ser.y[i]));
+      }
+  std::ostringstream s;
+  frame(s, title, x_label + " (log)", y_label + " (log)");
+  if (!(x0 <= x1)) {
+    s << "<text x=\"" << kWidth / 2 << "\" y=\"" << kHeight / 2 << "\" text-anchor=\"middle\">no data</text>\n</svg>\n";
+    return s.str();
+  }
+  if (x1 - x0 < 1e-9) x0 -= 0.5, x1 += 0.5;
+  if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
+  const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
+  auto px = [&](double x) { return kLeft + plot_w * (std::log10(x) - x0) / (x1 - x0); };
+  auto py = [&](double y) { return kHeight - kBottom - plot_h * (std::log10(y) - y0) / (y1 - y0); };
+  for (size_t k = 0; k < series.size(); ++k) {
+    const Series& ser = series[k];
+    const char* color = kColors[k % 6];
+    std::ostringstream path;
+    for (size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i) {
+      if (!(ser.x[i] > 0 && ser.y[i] > 0)) continue;
+      path << (path.tellp() == 0 ? "M" : " L") << fmt(px(ser.x[i])) << " " << fmt(py(ser.y[i]));
+      s << "<circle cx=\"" << fmt(px(ser.x[i])) << "\" cy=\"" << fmt(py(ser.y[i])) << "\" r=\"3\" fill=\"" << color
+        << "\"><title>" << escape(ser.name) << ": " << fmt(ser.x[i]) << ", " << fmt(ser.y[i]) << "</title></circle>\n";
+    }
+    s << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color << "\"/>\n"
+      << "<text x=\"" << kLeft + 8 << "\" y=\"" << kTop + 12 + 13 * k << "\" fill=\"" << color << "\">"
+      << escape(ser.name) << "</text>\n";
+  }
+  s << "<text x=\"" << kLeft << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">" << fmt(std::pow(10, x0))
+    << "</text>\n<text x=\"" << kWidth - kRight << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">"
+    << fmt(std::pow(10, x1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kTop + 4 << "\" text-anchor=\"end\">"
+    << fmt(std::pow(10, y1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kHeight - kBottom
+    << "\" text-anchor=\"end\">" << fmt(std::pow(10, y0)) << "</text>\n</svg>\n";
+  return s.str();
+}
+
+}  // namespace delpsc

@@ -1,0 +1,24 @@
+// Small self-contained SVG plots for the HTML reports (no plotting library:
+// the pictures must be deterministic and viewable in any browser).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace delpsc {
+
+// Bars over [from, to) split into counts.size() bins.
+std::string svg_histogram(const std::string& title, const std::string& x_label, double from, double to,
+                          const std::vector<long>& counts);
+
+struct Series {
+  std::string name;
+  std::vector<double> x, y;  // same length; points joined in the given order
+};
+
+// A log-log line plot of several series (e.g. time against vertices), each
+// in its own colour with a legend. Non-positive values are left out.
+std::string svg_loglog(const std::string& title, const std::string& x_label, const std::string& y_label,
+                       const std::vector<Series>& series);
+
+}  // namespace delpsc
