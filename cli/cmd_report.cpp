@@ -50,6 +50,7 @@ void add_report_command(CLI::App& app, Action& action) {
   sub->add_option("--manifest", args->options.manifest, "corpus manifest")->capture_default_str();
   sub->add_option("--tags", args->options.tags, "run only cases with one of these tags (smoke, nightly, cad, ...)")
       ->delimiter(',');
+  sub->add_option("--cases", args->options.cases, "run only these cases, by name")->delimiter(',');
   sub->add_option("--shard", args->shard, "run slice i of n (i/n), for job arrays; join with 'report merge'")
       ->capture_default_str();
   sub->add_option("--fuzz-minutes", args->options.fuzz_minutes, "add a fuzzing campaign of this length")

@@ -121,7 +121,17 @@ json run_report(const ReportOptions& options) {
   if (options.out_dir.empty()) throw InputError("report-output", "-o", "the report needs an output folder (-o DIR)");
   if (options.jobs < 1) throw InputError("report-jobs", "--jobs", "--jobs must be at least 1");
   const Manifest manifest = read_manifest(options.manifest);
-  const std::vector<CorpusCase> cases = select_cases(manifest, options.tags, options.shard);
+  std::vector<CorpusCase> cases = select_cases(manifest, options.tags, options.shard);
+  if (!options.cases.empty()) {
+    std::vector<CorpusCase> named;
+    for (const std::string& name : options.cases) {
+      bool found = false;
+      for (const CorpusCase& c : cases)
+        if (c.name == name) named.push_back(c), found = true;
+      if (!found) throw InputError("report-case", name, "no case '" + name + "' in " + options.manifest + " (after tags and shard)");
+    }
+    cases = named;
+  }
   make_dirs(options.out_dir + "/cases");
 
   RunContext ctx;
@@ -158,6 +168,7 @@ json run_report(const ReportOptions& options) {
                   {"selection",
                    {{"manifest", options.manifest},
                     {"tags", options.tags},
+                    {"cases", options.cases},
                     {"shard", std::to_string(options.shard[0]) + "/" + std::to_string(options.shard[1])}}},
                   {"cases", records}};
   if (options.fuzz_minutes > 0) {

@@ -15,6 +15,7 @@ struct ReportOptions {
   std::string manifest = "corpus/manifest.json";
   std::string out_dir;                  // e.g. reports/2026-12-12
   std::vector<std::string> tags;        // empty = every case
+  std::vector<std::string> cases;       // by name; empty = every case (after tags)
   std::array<int, 2> shard{1, 1};       // this slice of n
   double fuzz_minutes = 0;              // > 0: a `delpsc fuzz` campaign joins the report
   bool render = true;

@@ -17,8 +17,12 @@ function(delpsc_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite unit/psc unit/cli unit/peers unit/reports unit/verify unit/mesher unit/generators property corpus)
+foreach(suite unit/psc unit/cli unit/peers unit/reports unit/verify unit/mesher unit/generators property)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()
 endforeach()
+# The corpus runs the mesher and the checkers: it joins once both exist.
+if(TARGET delpsc_mesher AND TARGET delpsc_verify)
+  add_subdirectory(corpus)
+endif()

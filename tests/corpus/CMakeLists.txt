@@ -1,0 +1,27 @@
+# Every corpus case as a ctest test: `delpsc report --cases NAME`, which
+# passes only when every parameter set of the case meets its expectations.
+# Smoke-tagged cases join the default run; the rest with -DDELPSC_NIGHTLY=ON.
+option(DELPSC_NIGHTLY "Register every corpus case as a test, not only the smoke cases" OFF)
+set(manifest ${PROJECT_SOURCE_DIR}/corpus/manifest.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${manifest})
+file(READ ${manifest} text)
+string(JSON n LENGTH "${text}" cases)
+math(EXPR last "${n} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${text}" cases ${i} name)
+  string(JSON tags GET "${text}" cases ${i} tags)
+  string(FIND "${tags}" "\"smoke\"" smoke)
+  if(smoke EQUAL -1 AND NOT DELPSC_NIGHTLY)
+    continue()
+  endif()
+  set(labels corpus)
+  if(NOT smoke EQUAL -1)
+    list(APPEND labels smoke)
+  else()
+    list(APPEND labels nightly slow)
+  endif()
+  add_test(NAME corpus.${name}
+    COMMAND delpsc report --manifest ${manifest} --cases ${name} --no-pictures --jobs 1
+            --cad-dir ${PROJECT_SOURCE_DIR}/data/cgal -o ${CMAKE_BINARY_DIR}/corpus-runs/${name})
+  set_tests_properties(corpus.${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+endforeach()
