@@ -1,0 +1,83 @@
+// DelPSC (Cheng, Dey, Levine): Delaunay refinement of a piecewise smooth
+// complex into the stratified mesh Skl_i S|sigma of every element (seed paper,
+// section 4). Plain types only; CGAL stays inside mesher/*.cpp.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "psc/psc.h"
+#include "psc/stratified_mesh.h"
+
+namespace delpsc {
+
+// What the mesher reports while it runs (about four times a second).
+struct MeshProgress {
+  std::string phase;  // "protection", "surface", "volume"
+  long vertices = 0;
+  double seconds = 0;  // since the start of the run
+};
+
+// Parameters of DelPSC(D, lambda, rho0) and the run's budgets. Lengths are in
+// the input's units.
+struct MeshParameters {
+  // Size bound lambda: triangles with size(t, sigma) > lambda are refined.
+  // When lambda <= 0 it is lambda_rel times the input's bounding-box diagonal.
+  double lambda = 0;
+  double lambda_rel = 0.02;
+  // Radius-edge bound rho0 (> 1) for tetrahedra (Mesh3Complex).
+  double rho = 2.0;
+  // Stop after Mesh2Complex: no tetrahedra in the output.
+  bool surface_only = false;
+  // Protecting balls have radius at most ball_cap_factor * lambda.
+  double ball_cap_factor = 0.6;
+  // Ball refinement never shrinks a ball below ball_floor_rel * diagonal;
+  // needing to is reported as budget_exhausted.
+  double ball_floor_rel = 1e-5;
+  // Budgets: running out is status budget_exhausted, never a hang.
+  long max_vertices = 2000000;
+  double time_limit_s = 600;
+  // Optional progress callback (called from the meshing thread).
+  std::function<void(const MeshProgress&)> progress;
+};
+
+enum class MeshStatus { Ok, BudgetExhausted };
+
+struct MeshStats {
+  double lambda = 0;           // the absolute size bound used
+  long protecting_balls = 0;   // weighted points at the end
+  long ball_refinements = 0;   // times balls were shrunk and re-covered
+  long rebuilds = 0;           // triangulation rebuilds after ball refinement
+  long inserted_disk = 0;      // points inserted for the Disk Condition
+  long inserted_size = 0;      // points inserted for size(t, sigma) > lambda
+  long inserted_tet = 0;       // tet orthocenters inserted (Mesh3Complex)
+  long skipped_tet = 0;        // orthocenters skipped (encroachment, near a ball)
+  long dropped_points = 0;     // refinement points removed by ball refinement
+  double seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
+         seconds_output = 0;
+};
+
+struct MeshResult {
+  StratifiedMesh mesh;
+  MeshStatus status = MeshStatus::Ok;
+  std::string message;  // which budget ran out, when status != Ok
+  MeshStats stats;
+};
+
+// Runs DelPSC on a validated PSC (load_psc / require_valid passed).
+// Deterministic: the same psc and parameters give the same mesh, bit for bit.
+// Throws InputError when parameters are out of range (rho <= 1, lambda not
+// finite); budgets are reported in the result, never thrown.
+MeshResult mesh_psc(const Psc& psc, const MeshParameters& params);
+
+// The JSON run report: parameters, status, counts per stratum, points
+// inserted per rule, time per phase, peak memory (VmHWM of the process).
+nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params,
+                                const MeshResult& result);
+
+// "ok" or "budget_exhausted".
+std::string status_name(MeshStatus status);
+
+}  // namespace delpsc

@@ -1,0 +1,841 @@
+// DelPSC on CGAL's Regular_triangulation_3: Mesh2Complex (restricted
+// triangles kept per facet, Disk Condition, size refinement, ball refinement)
+// and Mesh3Complex (orthocenters of skinny tets in volumes). The one
+// CGAL-heavy translation unit of the mesher.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <map>
+#include <queue>
+#include <set>
+
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include "mesher/delpsc_mesher.h"
+#include "mesher/disk_condition.h"
+#include "mesher/domain.h"
+#include "mesher/protection.h"
+#include "psc/errors.h"
+#include "psc/incidence.h"
+
+namespace delpsc {
+namespace mesher {
+namespace {
+
+using Traits = CGAL::Robust_weighted_circumcenter_filtered_traits_3<K>;
+using WP = Traits::Weighted_point_3;
+using Vb0 = CGAL::Regular_triangulation_vertex_base_3<Traits>;
+// Info with defaults: CGAL leaves a plain int uninitialised (the infinite
+// vertex, fresh cells), which would make runs differ.
+struct VertexId { int id = -1; };
+// The orthocenter is cached per cell, computed from the vertices sorted by
+// id: CGAL's own vertex order inside a cell may differ between runs and
+// move the last bits.
+struct CellLabel {
+  int id = -2;
+  bool has_ortho = false;
+  K::Point_3 ortho;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexId, Traits, Vb0>;
+using Cb0 = CGAL::Regular_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_3<Traits>,
+                                                    CGAL::Discard_hidden_points>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<CellLabel, Traits, Cb0>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using RT = CGAL::Regular_triangulation_3<Traits, Tds>;
+using VH = RT::Vertex_handle;
+using CH = RT::Cell_handle;
+using Facet = RT::Facet;
+using Key = std::array<int, 3>;
+using Clock = std::chrono::steady_clock;
+
+// Where a vertex lives: -1 a far-away box point, 0 corner, 1 curve, 2 patch,
+// 3 volume.
+struct VertexRecord {
+  Point3 p;
+  double w = 0;
+  int dim = -1;
+  int element = -1;
+  double order = 0;  // position along the element, for the output numbering
+  int ball = -1;     // index into Protection::balls(), for weighted points
+  VertexTraits traits;
+  VH vh;
+};
+
+// One patch met by a facet's dual: size(t, sigma) and the realising point.
+struct Hit {
+  int patch;
+  double size;
+  Point3 x;
+  int tri;
+};
+using Hits = std::vector<Hit>;
+
+bool same_patches(const Hits& a, const Hits& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].patch != b[i].patch) return false;
+  return true;
+}
+
+class Mesher {
+ public:
+  Mesher(const Psc& psc, const MeshParameters& params)
+      : psc_(psc), params_(params), inc_(derive_incidences(psc)), domain_(psc, inc_),
+        start_(Clock::now()) {
+    box_ = bounding_box(psc.vertices);
+    diag_ = box_.diagonal();
+    lambda_ = params.lambda > 0 ? params.lambda : params.lambda_rel * diag_;
+    result_.stats.lambda = lambda_;
+  }
+
+  MeshResult run();
+
+ private:
+  // --- budgets and progress
+  bool out_of_budget() {
+    if (!budget_message_.empty()) return true;
+    if (static_cast<long>(records_.size()) >= params_.max_vertices) {
+      budget_message_ = "vertex budget of " + std::to_string(params_.max_vertices) + " reached";
+      return true;
+    }
+    if ((++ticks_ & 63) == 0) {
+      const double t = seconds();
+      if (t > params_.time_limit_s) {
+        budget_message_ = "time budget of " + std::to_string(params_.time_limit_s) + " s reached";
+        return true;
+      }
+      if (params_.progress && t - last_progress_ > 0.25) {
+        last_progress_ = t;
+        params_.progress(MeshProgress{phase_, static_cast<long>(records_.size()), t});
+      }
+    }
+    return false;
+  }
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  // --- the triangulation
+  void rebuild(const std::vector<VertexRecord>& keep);
+  int add_record(VertexRecord r) {
+    r.vh = VH();
+    records_.push_back(std::move(r));
+    return static_cast<int>(records_.size()) - 1;
+  }
+  bool is_far(VH v) const { return v->info().id < 0 || records_[v->info().id].dim < 0; }
+  Key key_of(const Facet& f) const {
+    Key k;
+    int n = 0;
+    for (int j = 0; j < 4; ++j)
+      if (j != f.second) k[n++] = f.first->vertex(j)->info().id;
+    std::sort(k.begin(), k.end());
+    return k;
+  }
+  bool finite_facet(const Facet& f) const {
+    for (int j = 0; j < 4; ++j)
+      if (j != f.second && rt_.is_infinite(f.first->vertex(j))) return false;
+    return true;
+  }
+  P3 ortho(CH c) const {
+    CellLabel& l = c->info();
+    if (!l.has_ortho) {
+      std::array<VH, 4> v{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
+      std::sort(v.begin(), v.end(), [](VH a, VH b) { return a->info().id < b->info().id; });
+      l.ortho = rt_.geom_traits().construct_weighted_circumcenter_3_object()(
+          v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point());
+      l.has_ortho = true;
+    }
+    return l.ortho;
+  }
+  Hits restrict_facet(const Facet& f) const;
+  void store_facet(const Facet& f, std::map<Key, Hits>* old, std::set<Key>* done);
+  void mark_dirty(int v) {
+    if (v < 0 || records_[v].dim < 0) return;
+    if (!in_dirty_[v]) in_dirty_[v] = true, dirty_.push(v);
+  }
+  // Inserts an unweighted point whose conflict zone is known.
+  VH insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
+                    const Facet& boundary, bool* surface_changed);
+  VH insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed);
+
+  // --- Mesh2Complex
+  std::vector<UmbrellaTriangle> umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const;
+  enum class Outcome { Inserted, BallRefined, Skipped, Failed };
+  Outcome try_insert_surface_point(const Hit& h, CH hint, bool disk);
+  bool mesh2();
+  // --- Mesh3Complex
+  void label_cells();
+  bool mesh3(bool* surface_changed);
+  bool near_protecting_ball(const Point3& x) const;
+  // --- output
+  void output();
+
+  const Psc& psc_;
+  const MeshParameters& params_;
+  Incidences inc_;
+  Domain domain_;
+  Clock::time_point start_;
+  Box3 box_;
+  double diag_ = 1, lambda_ = 1;
+  std::string phase_ = "protection";
+  std::string budget_message_;
+  long ticks_ = 0;
+  double last_progress_ = 0;
+
+  std::unique_ptr<Protection> protection_;
+  RT rt_;
+  std::vector<VertexRecord> records_;
+  std::map<Key, Hits> restricted_;
+  std::map<Key, CH> restricted_cell_;  // a cell holding the facet (locate hint)
+  std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
+  std::vector<char> in_dirty_;
+  // Max-size first; ties by key (deterministic).
+  using SizeItem = std::pair<double, Key>;
+  std::priority_queue<SizeItem> size_queue_;
+  std::vector<int> dc_attempts_;
+  double ball_grid_cell_ = 1;
+  std::map<std::array<long, 3>, std::vector<int>> ball_grid_;
+  MeshResult result_;
+};
+
+Hits Mesher::restrict_facet(const Facet& f) const {
+  Hits hits;
+  if (!finite_facet(f)) return hits;
+  CH c = f.first;
+  const int i = f.second;
+  CH n = c->neighbor(i);
+  VH p = c->vertex((i + 1) & 3);
+  for (int j = 0; j < 4; ++j)  // the facet's lowest-id vertex: a fixed choice
+    if (j != i && c->vertex(j)->info().id < p->info().id) p = c->vertex(j);
+  const P3 pp = p->point().point();
+  const double w2 = p->point().weight();
+  std::vector<Domain::TriTree::Intersection_and_primitive_id<K::Segment_3>::Type> seg_hits;
+  std::vector<Domain::TriTree::Intersection_and_primitive_id<K::Ray_3>::Type> ray_hits;
+  std::vector<std::pair<P3, int>> points;
+  auto collect = [&](const auto& list) {
+    for (const auto& h : list) {
+      const int tri = domain_.tri_index(h.second);
+      if (const P3* x = boost::get<P3>(&h.first)) {
+        points.emplace_back(*x, tri);
+      } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&h.first)) {
+        points.emplace_back(s->source(), tri);
+        points.emplace_back(s->target(), tri);
+      }
+    }
+  };
+  if (rt_.is_infinite(c)) std::swap(c, n);
+  if (rt_.is_infinite(c)) return hits;
+  if (!rt_.is_infinite(n)) {
+    P3 a = ortho(c), b = ortho(n);
+    if (b < a) std::swap(a, b);  // one direction whatever the cell order
+    const K::Segment_3 seg(a, b);
+    if (seg.is_degenerate() || !domain_.tree().do_intersect(seg)) return hits;
+    domain_.tree().all_intersections(seg, std::back_inserter(seg_hits));
+    collect(seg_hits);
+  } else {
+    // A hull facet: its dual is a ray leaving the hull.
+    const int j = c->index(n);
+    std::array<VH, 3> fv{c->vertex((j + 1) & 3), c->vertex((j + 2) & 3), c->vertex((j + 3) & 3)};
+    std::sort(fv.begin(), fv.end(), [](VH x, VH y) { return x->info().id < y->info().id; });
+    const P3& a = fv[0]->point().point();
+    const P3& b = fv[1]->point().point();
+    const P3& d = fv[2]->point().point();
+    V3 normal = CGAL::cross_product(b - a, d - a);
+    if (normal * (c->vertex(j)->point().point() - a) > 0) normal = -normal;
+    const K::Ray_3 ray(ortho(c), normal);
+    if (!domain_.tree().do_intersect(ray)) return hits;
+    domain_.tree().all_intersections(ray, std::back_inserter(ray_hits));
+    collect(ray_hits);
+  }
+  for (const auto& [x, tri] : points) {
+    const int patch = domain_.tri_patch(tri);
+    const double s2 = CGAL::to_double(CGAL::squared_distance(x, pp)) - w2;
+    const double size = std::sqrt(std::max(0.0, s2));
+    auto it = std::find_if(hits.begin(), hits.end(), [&](const Hit& h) { return h.patch == patch; });
+    if (it == hits.end()) {
+      hits.push_back(Hit{patch, size, from_cgal(x), tri});
+    } else if (size > it->size || (size == it->size && tri < it->tri)) {
+      *it = Hit{patch, size, from_cgal(x), tri};
+    }
+  }
+  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.patch < b.patch; });
+  return hits;
+}
+
+// Recomputes one facet; compares with its old status (when known) to mark
+// the umbrellas that changed.
+void Mesher::store_facet(const Facet& f, std::map<Key, Hits>* old, std::set<Key>* done) {
+  if (!finite_facet(f)) return;
+  const Key k = key_of(f);
+  if (done && !done->insert(k).second) return;
+  Hits h = restrict_facet(f);
+  Hits before;
+  bool had = false;
+  if (old) {
+    auto it = old->find(k);
+    if (it != old->end()) before = std::move(it->second), had = true, old->erase(it);
+  }
+  if (!same_patches(h, before) || !old) {
+    for (int v : k) mark_dirty(v);
+  }
+  (void)had;
+  if (h.empty()) return;
+  for (const Hit& x : h)
+    if (x.size > lambda_) size_queue_.push({x.size, k});
+  restricted_[k] = std::move(h);
+  restricted_cell_[k] = f.first;
+}
+
+VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
+                          const Facet& boundary, bool* surface_changed) {
+  // Facets of the conflict cells vanish or change: take them out.
+  std::map<Key, Hits> old;
+  for (CH c : cells)
+    for (int i = 0; i < 4; ++i) {
+      const Facet f(c, i);
+      if (!finite_facet(f)) continue;
+      const Key k = key_of(f);
+      auto it = restricted_.find(k);
+      if (it != restricted_.end()) {
+        old.emplace(k, std::move(it->second));
+        restricted_.erase(it);
+        restricted_cell_.erase(k);
+      }
+    }
+  const int id = add_record(rec);
+  in_dirty_.push_back(false);
+  dc_attempts_.push_back(0);
+  VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first,
+                            boundary.second);
+  v->info().id = id;
+  records_[id].vh = v;
+  std::vector<CH> star;
+  rt_.incident_cells(v, std::back_inserter(star));
+  std::set<Key> done;
+  const size_t before = restricted_.size();
+  for (CH c : star)
+    for (int i = 0; i < 4; ++i) store_facet(Facet(c, i), &old, &done);
+  // Whatever is left in `old` was restricted and is gone.
+  for (const auto& [k, h] : old)
+    for (int u : k) mark_dirty(u);
+  if (surface_changed && (!old.empty() || restricted_.size() != before)) *surface_changed = true;
+  mark_dirty(id);
+  return v;
+}
+
+VH Mesher::insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed) {
+  const WP wp(to_cgal(x), 0.0);
+  RT::Locate_type lt;
+  int li, lj;
+  CH c = rt_.locate(wp, lt, li, lj, hint);
+  if (lt == RT::VERTEX) return VH();
+  std::vector<Facet> bfacets;
+  std::vector<CH> cells;
+  rt_.find_conflicts(wp, c, std::back_inserter(bfacets), std::back_inserter(cells));
+  if (cells.empty() || bfacets.empty()) return VH();
+  return insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
+}
+
+void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
+  rt_.clear();
+  records_.clear();
+  restricted_.clear();
+  restricted_cell_.clear();
+  dirty_ = {};
+  in_dirty_.clear();
+  dc_attempts_.clear();
+  size_queue_ = {};
+  ++result_.stats.rebuilds;
+  // Far-away box: every dual near the domain is a segment.
+  const Point3 mid{0.5 * (box_.min[0] + box_.max[0]), 0.5 * (box_.min[1] + box_.max[1]),
+                   0.5 * (box_.min[2] + box_.max[2])};
+  const double half = 5 * std::max(diag_, 1e-300);
+  for (int b = 0; b < 8; ++b) {
+    VertexRecord r;
+    r.p = {mid[0] + ((b & 1) ? half : -half), mid[1] + ((b & 2) ? half : -half),
+           mid[2] + ((b & 4) ? half : -half)};
+    r.dim = -1;
+    add_record(r);
+  }
+  // Protecting balls, as weighted points.
+  const auto& balls = protection_->balls();
+  for (size_t i = 0; i < balls.size(); ++i) {
+    const Ball& b = balls[i];
+    VertexRecord r;
+    r.p = b.center;
+    r.w = b.radius;
+    r.dim = b.dim;
+    r.element = b.element;
+    r.order = b.s;
+    r.ball = static_cast<int>(i);
+    r.traits.on_d1 = b.dim < 2;
+    if (b.dim == 0) {
+      r.traits.patches = inc_.corner_patches[b.element];
+      for (int s : r.traits.patches)
+        for (int cv : inc_.patch_curves[s])
+          if (inc_.curve_corners[cv][0] == b.element || inc_.curve_corners[cv][1] == b.element) {
+            r.traits.boundary_patches.push_back(s);
+            break;
+          }
+    } else if (b.dim == 1) {
+      r.traits.patches = inc_.curve_patches[b.element];
+      for (int s : r.traits.patches)
+        if (std::binary_search(inc_.patch_curves[s].begin(), inc_.patch_curves[s].end(), b.element))
+          r.traits.boundary_patches.push_back(s);
+    } else {
+      r.traits.patches = {b.element};
+    }
+    add_record(r);
+  }
+  const int weighted_end = static_cast<int>(records_.size());
+  for (const VertexRecord& k : keep) add_record(k);
+  // Insert one by one in record order (deterministic), skipping points the
+  // new balls now cover.
+  VH hint;
+  std::vector<VertexRecord> kept;
+  for (size_t i = 0; i < records_.size(); ++i) {
+    VertexRecord& r = records_[i];
+    const WP wp(to_cgal(r.p), r.w * r.w);
+    if (static_cast<int>(i) >= weighted_end && rt_.number_of_vertices() > 0) {
+      VH q = rt_.nearest_power_vertex(wp.point(), hint == VH() ? CH() : hint->cell());
+      if (q != VH()) {
+        const double pw = CGAL::to_double(CGAL::squared_distance(wp.point(), q->point().point())) -
+                          q->point().weight();
+        if (pw <= 1e-12 * diag_ * diag_) {
+          r.dim = -2;  // dropped
+          ++result_.stats.dropped_points;
+          continue;
+        }
+      }
+    }
+    VH v = rt_.insert(wp, hint);
+    if (v == VH()) {
+      r.dim = -2;
+      continue;
+    }
+    v->info().id = static_cast<int>(i);
+    r.vh = v;
+    hint = v;
+  }
+  // Renumber without the dropped points.
+  std::vector<VertexRecord> all;
+  all.swap(records_);
+  for (auto& r : all)
+    if (r.dim != -2 && r.vh != VH()) {
+      r.vh->info().id = static_cast<int>(records_.size());
+      records_.push_back(r);
+    }
+  // Hidden weighted points (should not happen: balls of protection never
+  // contain each other's centers) lose their handle; drop them too.
+  for (auto& r : records_)
+    if (r.vh == VH()) r.dim = -1;
+  in_dirty_.assign(records_.size(), false);
+  dc_attempts_.assign(records_.size(), 0);
+  for (auto it = rt_.finite_facets_begin(); it != rt_.finite_facets_end(); ++it)
+    store_facet(*it, nullptr, nullptr);
+  for (size_t i = 0; i < records_.size(); ++i) mark_dirty(static_cast<int>(i));
+  // Balls by grid cell, for the B(p, 2r) test of Mesh3Complex.
+  ball_grid_.clear();
+  double rmax = 0;
+  for (const Ball& b : balls) rmax = std::max(rmax, b.radius);
+  ball_grid_cell_ = std::max(4 * rmax, 1e-9 * diag_);
+  for (size_t i = 0; i < balls.size(); ++i) {
+    const Point3& c = balls[i].center;
+    ball_grid_[{std::lround(std::floor(c[0] / ball_grid_cell_)), std::lround(std::floor(c[1] / ball_grid_cell_)),
+                std::lround(std::floor(c[2] / ball_grid_cell_))}]
+        .push_back(static_cast<int>(i));
+  }
+}
+
+bool Mesher::near_protecting_ball(const Point3& x) const {
+  const long gx = std::lround(std::floor(x[0] / ball_grid_cell_));
+  const long gy = std::lround(std::floor(x[1] / ball_grid_cell_));
+  const long gz = std::lround(std::floor(x[2] / ball_grid_cell_));
+  const auto& balls = protection_->balls();
+  for (long i = gx - 1; i <= gx + 1; ++i)
+    for (long j = gy - 1; j <= gy + 1; ++j)
+      for (long k = gz - 1; k <= gz + 1; ++k) {
+        auto it = ball_grid_.find({i, j, k});
+        if (it == ball_grid_.end()) continue;
+        for (int b : it->second)
+          if (distance(x, balls[b].center) < 2 * balls[b].radius) return true;
+      }
+  return false;
+}
+
+std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
+  std::vector<UmbrellaTriangle> umb;
+  std::vector<Facet> facets;
+  rt_.finite_incident_facets(records_[v].vh, std::back_inserter(facets));
+  std::vector<Key> keys;
+  for (const Facet& f : facets) keys.push_back(key_of(f));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  for (const Key& k : keys) {
+    auto it = restricted_.find(k);
+    if (it == restricted_.end()) continue;
+    std::array<int, 2> link;
+    int n = 0;
+    for (int u : k)
+      if (u != v) link[n++] = u;
+    for (const Hit& h : it->second) {
+      umb.push_back(UmbrellaTriangle{link, h.patch});
+      if (hits) hits->push_back({k, &h});
+    }
+  }
+  return umb;
+}
+
+Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, CH hint, bool disk) {
+  // A Voronoi point inside a protecting ball means the balls are too big
+  // there (protection property 2 is violated in practice): refine them.
+  const P3 x = to_cgal(h.x);
+  VH q = rt_.nearest_power_vertex(x, hint);
+  if (q == VH()) return Outcome::Skipped;
+  const double pw = CGAL::to_double(CGAL::squared_distance(x, q->point().point())) - q->point().weight();
+  if (pw <= 1e-14 * diag_ * diag_) {
+    const VertexRecord& r = records_[q->info().id];
+    if (r.ball >= 0 && q->point().weight() > 0) {
+      if (std::getenv("DELPSC_DEBUG"))
+        std::fprintf(stderr, "ball refinement: point inside ball %d (%d:%d r=%g), power %g\n", q->info().id, r.dim,
+                     r.element, r.w, pw);
+      ++result_.stats.ball_refinements;
+      std::vector<VertexRecord> keep;
+      for (const VertexRecord& k : records_)
+        if (k.ball < 0 && k.dim >= 2) keep.push_back(k);
+      if (!protection_->shrink({r.ball})) {
+        budget_message_ = protection_->message();
+        return Outcome::Failed;
+      }
+      rebuild(keep);
+      return Outcome::BallRefined;
+    }
+    return Outcome::Skipped;
+  }
+  VertexRecord rec;
+  rec.p = h.x;
+  rec.dim = 2;
+  rec.element = h.patch;
+  rec.order = static_cast<double>(records_.size());
+  rec.traits.patches = {h.patch};
+  if (insert_point(h.x, rec, hint, nullptr) == VH()) return Outcome::Skipped;
+  ++(disk ? result_.stats.inserted_disk : result_.stats.inserted_size);
+  return Outcome::Inserted;
+}
+
+bool Mesher::mesh2() {
+  phase_ = "surface";
+  const auto traits = [this](int q) -> const VertexTraits& { return records_[q].traits; };
+  const auto adjacent = [this](int a, int b) {
+    const int ba = records_[a].ball, bb = records_[b].ball;
+    return ba >= 0 && bb >= 0 && protection_->adjacent(ba, bb);
+  };
+  while (true) {
+    if (out_of_budget()) return false;
+    if (!dirty_.empty()) {
+      const int v = dirty_.top();
+      dirty_.pop();
+      in_dirty_[v] = false;
+      if (records_[v].dim < 0 || records_[v].dim == 3) continue;
+      std::vector<std::pair<Key, const Hit*>> hits;
+      const auto umb = umbrella(v, &hits);
+      const DiskVerdict verdict = disk_condition(v, umb, traits, adjacent);
+      if (verdict == DiskVerdict::Holds) continue;
+      const Hit* best = nullptr;
+      Key best_key{};
+      for (const auto& [k, h] : hits)
+        if (!best || h->size > best->size || (h->size == best->size && k < best_key))
+          best = h, best_key = k;
+      const int ball = records_[v].ball;
+      const bool stuck = ++dc_attempts_[v] > 5000;
+      if ((!best || stuck) && ball >= 0) {
+        // Nothing to insert (or repairs do not converge) at a weighted
+        // point: the balls around it are too big.
+        if (std::getenv("DELPSC_DEBUG"))
+          std::fprintf(stderr, "ball refinement at %d (%d:%d r=%g): %s, %s\n", v, records_[v].dim, records_[v].element,
+                       records_[v].w, verdict_name(verdict), stuck ? "stuck" : "no candidate");
+        ++result_.stats.ball_refinements;
+        std::vector<VertexRecord> keep;
+        for (const VertexRecord& k : records_)
+          if (k.ball < 0 && k.dim >= 2) keep.push_back(k);
+        if (!protection_->shrink({ball})) {
+          budget_message_ = protection_->message();
+          return false;
+        }
+        rebuild(keep);
+        continue;
+      }
+      if (!best) continue;
+      const Hit h = *best;
+      const Outcome o = try_insert_surface_point(h, restricted_cell_[best_key], true);
+      if (o == Outcome::Failed) return false;
+      continue;
+    }
+    if (!size_queue_.empty()) {
+      const SizeItem item = size_queue_.top();
+      size_queue_.pop();
+      auto it = restricted_.find(item.second);
+      if (it == restricted_.end()) continue;
+      const Hit* h = nullptr;
+      for (const Hit& x : it->second)
+        if (x.size == item.first) h = &x;
+      if (!h) continue;
+      const Hit copy = *h;
+      const Outcome o = try_insert_surface_point(copy, restricted_cell_[item.second], false);
+      if (o == Outcome::Failed) return false;
+      continue;
+    }
+    return true;
+  }
+}
+
+void Mesher::label_cells() {
+  for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) c->info().id = -2;
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
+    if (c->info().id != -2) continue;
+    // The volume of this component, located from one orthocenter; labels
+    // change only across restricted facets.
+    const int label = domain_.volume_of(ortho(c));
+    std::vector<CH> stack{c};
+    c->info().id = label;
+    while (!stack.empty()) {
+      CH a = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        CH b = a->neighbor(i);
+        if (rt_.is_infinite(b) || b->info().id != -2) continue;
+        if (restricted_.count(key_of(Facet(a, i)))) continue;
+        b->info().id = label;
+        stack.push_back(b);
+      }
+    }
+  }
+}
+
+bool Mesher::mesh3(bool* surface_changed) {
+  phase_ = "volume";
+  label_cells();
+  using Item = std::pair<double, std::array<int, 4>>;
+  std::priority_queue<Item> queue;
+  auto consider = [&](CH c) {
+    if (rt_.is_infinite(c) || c->info().id < 0) return;
+    std::array<int, 4> ids;
+    double emin = 1e300;
+    for (int i = 0; i < 4; ++i) {
+      if (is_far(c->vertex(i))) return;
+      ids[i] = c->vertex(i)->info().id;
+      for (int j = i + 1; j < 4; ++j)
+        emin = std::min(emin, CGAL::to_double(CGAL::squared_distance(c->vertex(i)->point().point(),
+                                                                     c->vertex(j)->point().point())));
+    }
+    const P3 o = ortho(c);
+    const double r2 = CGAL::to_double(CGAL::squared_distance(o, c->vertex(0)->point().point())) -
+                      c->vertex(0)->point().weight();
+    const double ratio = std::sqrt(std::max(0.0, r2) / emin);
+    if (ratio <= params_.rho) return;
+    std::sort(ids.begin(), ids.end());
+    queue.push({ratio, ids});
+  };
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
+  std::set<std::array<int, 4>> rejected;
+  while (!queue.empty()) {
+    if (out_of_budget()) return false;
+    const Item item = queue.top();
+    queue.pop();
+    CH c;
+    const auto& id = item.second;
+    if (!rt_.is_cell(records_[id[0]].vh, records_[id[1]].vh, records_[id[2]].vh, records_[id[3]].vh, c))
+      continue;
+    if (rejected.count(id)) continue;
+    const int label = c->info().id;
+    if (label < 0) continue;
+    const P3 o = ortho(c);
+    const Point3 x = from_cgal(o);
+    auto skip = [&] {
+      ++result_.stats.skipped_tet;
+      rejected.insert(id);
+    };
+    if (near_protecting_ball(x)) { skip(); continue; }
+    const WP wp(o, 0.0);
+    RT::Locate_type lt;
+    int li, lj;
+    CH at = rt_.locate(wp, lt, li, lj, c);
+    if (lt == RT::VERTEX) { skip(); continue; }
+    std::vector<Facet> bfacets, ifacets;
+    std::vector<CH> cells;
+    rt_.find_conflicts(wp, at, std::back_inserter(bfacets), std::back_inserter(cells),
+                       std::back_inserter(ifacets));
+    if (cells.empty()) { skip(); continue; }
+    // Encroachment: a restricted triangle inside the cavity is destroyed;
+    // one on its boundary changes when o is in its surface Delaunay ball.
+    bool encroach = false;
+    for (const Facet& f : ifacets)
+      if (finite_facet(f) && restricted_.count(key_of(f))) { encroach = true; break; }
+    for (size_t i = 0; !encroach && i < bfacets.size(); ++i) {
+      if (!finite_facet(bfacets[i])) continue;
+      auto it = restricted_.find(key_of(bfacets[i]));
+      if (it == restricted_.end()) continue;
+      for (const Hit& h : it->second)
+        if (distance(h.x, x) < h.size) encroach = true;
+    }
+    for (CH k : cells)
+      if (rt_.is_infinite(k) || k->info().id != label) encroach = true;
+    if (encroach) { skip(); continue; }
+    VertexRecord rec;
+    rec.p = x;
+    rec.dim = 3;
+    rec.element = label;
+    rec.order = static_cast<double>(records_.size());
+    VH v = insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
+    ++result_.stats.inserted_tet;
+    std::vector<CH> star;
+    rt_.incident_cells(v, std::back_inserter(star));
+    for (CH s : star) s->info().id = label;
+    for (CH s : star) consider(s);
+  }
+  return true;
+}
+
+void Mesher::output() {
+  StratifiedMesh& m = result_.mesh;
+  // Fixed numbering: by element dimension, element, position along it.
+  std::vector<int> order;
+  for (size_t i = 0; i < records_.size(); ++i)
+    if (records_[i].dim >= 0) order.push_back(static_cast<int>(i));
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const VertexRecord &p = records_[a], &q = records_[b];
+    return std::tie(p.dim, p.element, p.order, a) < std::tie(q.dim, q.element, q.order, b);
+  });
+  std::vector<int> index(records_.size(), -1);
+  for (size_t i = 0; i < order.size(); ++i) {
+    const VertexRecord& r = records_[order[i]];
+    index[order[i]] = static_cast<int>(i);
+    m.points.push_back(r.p);
+    m.weights.push_back(r.w);
+    m.point_dimension.push_back(std::min(r.dim, 3));
+  }
+  std::vector<int> of_ball(protection_->balls().size(), -1);
+  for (size_t i = 0; i < records_.size(); ++i)
+    if (records_[i].ball >= 0 && records_[i].dim >= 0) of_ball[records_[i].ball] = index[i];
+  for (size_t k = 0; k < psc_.corners.size(); ++k)
+    if (of_ball[k] >= 0) m.corners.push_back({of_ball[k], static_cast<int>(k)});
+  const auto& seqs = protection_->curve_sequences();
+  for (size_t c = 0; c < seqs.size(); ++c)
+    for (size_t i = 0; i + 1 < seqs[c].size(); ++i) {
+      const int a = of_ball[seqs[c][i]], b = of_ball[seqs[c][i + 1]];
+      if (a >= 0 && b >= 0 && a != b) m.edges.push_back({{a, b}, static_cast<int>(c)});
+    }
+  for (const auto& [k, hits] : restricted_) {
+    std::array<int, 3> v{index[k[0]], index[k[1]], index[k[2]]};
+    if (v[0] < 0 || v[1] < 0 || v[2] < 0) continue;
+    for (const Hit& h : hits) {
+      // Orient like the input triangle the dual met.
+      const K::Triangle_3& t = domain_.triangle(h.tri);
+      const V3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+      const P3 a = to_cgal(m.points[v[0]]), b = to_cgal(m.points[v[1]]), c = to_cgal(m.points[v[2]]);
+      std::array<int, 3> w = v;
+      if (CGAL::cross_product(b - a, c - a) * n < 0) std::swap(w[1], w[2]);
+      m.triangles.push_back({w, h.patch});
+    }
+  }
+  std::sort(m.triangles.begin(), m.triangles.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.patch, a.v) < std::tie(b.patch, b.v);
+  });
+  if (!params_.surface_only) {
+    for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
+      if (c->info().id < 0) continue;
+      std::array<int, 4> v;
+      bool ok = true;
+      for (int i = 0; i < 4; ++i) {
+        v[i] = index[c->vertex(i)->info().id];
+        if (v[i] < 0) ok = false;
+      }
+      if (!ok) continue;
+      const P3 p0 = to_cgal(m.points[v[0]]), p1 = to_cgal(m.points[v[1]]), p2 = to_cgal(m.points[v[2]]),
+               p3 = to_cgal(m.points[v[3]]);
+      if (CGAL::orientation(p0, p1, p2, p3) == CGAL::NEGATIVE) std::swap(v[2], v[3]);
+      // A fixed rotation: smallest index first, orientation kept.
+      m.tets.push_back({v, c->info().id});
+    }
+    std::sort(m.tets.begin(), m.tets.end(), [](const auto& a, const auto& b) {
+      auto sa = a.v, sb = b.v;
+      std::sort(sa.begin(), sa.end());
+      std::sort(sb.begin(), sb.end());
+      return std::tie(a.volume, sa) < std::tie(b.volume, sb);
+    });
+    for (auto& t : m.tets) {
+      // Even permutation putting the smallest index first.
+      auto& v = t.v;
+      const int i = static_cast<int>(std::min_element(v.begin(), v.end()) - v.begin());
+      static const int perm[4][4] = {{0, 1, 2, 3}, {1, 0, 3, 2}, {2, 3, 0, 1}, {3, 2, 1, 0}};
+      const auto w = v;
+      for (int j = 0; j < 4; ++j) v[j] = w[perm[i][j]];
+    }
+  }
+  m.has_weights = true;
+  m.labels_trusted = true;
+}
+
+MeshResult Mesher::run() {
+  auto t0 = Clock::now();
+  auto lap = [&t0] {
+    const auto t = Clock::now();
+    const double s = std::chrono::duration<double>(t - t0).count();
+    t0 = t;
+    return s;
+  };
+  ProtectionOptions popt;
+  popt.cap = params_.ball_cap_factor * lambda_;
+  popt.floor = params_.ball_floor_rel * diag_;
+  protection_ = std::make_unique<Protection>(psc_, inc_, domain_, popt);
+  bool ok = protection_->build();
+  if (!ok) budget_message_ = protection_->message();
+  rebuild({});
+  result_.stats.rebuilds = 0;
+  result_.stats.seconds_protection = lap();
+  if (ok) {
+    ok = mesh2();
+    result_.stats.seconds_surface += lap();
+    for (int round = 0; ok && !params_.surface_only && round < 4; ++round) {
+      bool changed = false;
+      ok = mesh3(&changed);
+      result_.stats.seconds_volume += lap();
+      if (!ok || !changed) break;
+      // An orthocenter changed the surface after all: repair it, relabel.
+      ok = mesh2();
+      result_.stats.seconds_surface += lap();
+      if (ok) label_cells();
+    }
+  }
+  phase_ = "output";
+  if (!params_.surface_only && !ok) label_cells();
+  output();
+  result_.stats.seconds_output = lap();
+  result_.stats.protecting_balls = static_cast<long>(protection_->balls().size());
+  result_.stats.ball_refinements = std::max(result_.stats.ball_refinements, protection_->refinements());
+  if (!budget_message_.empty()) {
+    result_.status = MeshStatus::BudgetExhausted;
+    result_.message = budget_message_;
+  }
+  return std::move(result_);
+}
+
+}  // namespace
+}  // namespace mesher
+
+MeshResult mesh_psc(const Psc& psc, const MeshParameters& params) {
+  if (!(params.rho > 1) || !std::isfinite(params.rho))
+    throw InputError("mesh-parameter", "rho", "rho must be a number greater than 1");
+  if (!std::isfinite(params.lambda) || !std::isfinite(params.lambda_rel) ||
+      (params.lambda <= 0 && !(params.lambda_rel > 0)))
+    throw InputError("mesh-parameter", "lambda", "lambda must be a positive finite number");
+  if (psc.vertices.empty())
+    throw InputError("mesh-parameter", "file", "the PSC has no vertices");
+  mesher::Mesher m(psc, params);
+  return m.run();
+}
+
+}  // namespace delpsc

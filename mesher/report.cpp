@@ -1,0 +1,83 @@
+// The JSON run report of `delpsc mesh` (no CGAL).
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "mesher/delpsc_mesher.h"
+
+namespace delpsc {
+
+std::string status_name(MeshStatus status) {
+  return status == MeshStatus::Ok ? "ok" : "budget_exhausted";
+}
+
+namespace {
+// Peak resident set of this process (VmHWM), in MiB; -1 when unknown.
+double peak_memory_mib() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return -1;
+}
+}  // namespace
+
+nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, const MeshResult& result) {
+  using nlohmann::json;
+  const StratifiedMesh& m = result.mesh;
+  const MeshStats& s = result.stats;
+  std::map<int, long> per_curve, per_patch, per_volume;
+  for (const auto& e : m.edges) ++per_curve[e.curve];
+  for (const auto& t : m.triangles) ++per_patch[t.patch];
+  for (const auto& t : m.tets) ++per_volume[t.volume];
+  auto named = [](Stratum st, const std::map<int, long>& counts) {
+    json j = json::object();
+    for (const auto& [id, n] : counts) j[element_name(st, id)] = n;
+    return j;
+  };
+  long weighted = 0;
+  for (double w : m.weights) weighted += w > 0;
+  return json{
+      {"format", "delpsc-mesh-report"},
+      {"version", 1},
+      {"input", psc.name},
+      {"parameters",
+       {{"lambda", s.lambda},
+        {"lambda_rel", params.lambda > 0 ? json(nullptr) : json(params.lambda_rel)},
+        {"rho", params.rho},
+        {"surface_only", params.surface_only},
+        {"ball_cap_factor", params.ball_cap_factor},
+        {"ball_floor_rel", params.ball_floor_rel},
+        {"max_vertices", params.max_vertices},
+        {"time_limit_s", params.time_limit_s}}},
+      {"status", status_name(result.status)},
+      {"message", result.message},
+      {"counts",
+       {{"points", m.points.size()},
+        {"weighted_points", weighted},
+        {"corners", m.corners.size()},
+        {"edges", m.edges.size()},
+        {"triangles", m.triangles.size()},
+        {"tetrahedra", m.tets.size()},
+        {"edges_per_curve", named(Stratum::Curve, per_curve)},
+        {"triangles_per_patch", named(Stratum::Patch, per_patch)},
+        {"tetrahedra_per_volume", named(Stratum::Volume, per_volume)}}},
+      {"inserted",
+       {{"disk", s.inserted_disk},
+        {"size", s.inserted_size},
+        {"tet", s.inserted_tet},
+        {"skipped_tet", s.skipped_tet},
+        {"ball_refinements", s.ball_refinements},
+        {"rebuilds", s.rebuilds},
+        {"dropped_points", s.dropped_points},
+        {"protecting_balls", s.protecting_balls}}},
+      {"seconds",
+       {{"protection", s.seconds_protection},
+        {"surface", s.seconds_surface},
+        {"volume", s.seconds_volume},
+        {"output", s.seconds_output},
+        {"total", s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_output}}},
+      {"peak_memory_mib", peak_memory_mib()}};
+}
+
+}  // namespace delpsc
