@@ -6,6 +6,7 @@ add_executable(delpsc
   cmd_peer.cpp
   cmd_render.cpp
   cmd_report.cpp
+  cmd_bench.cpp
 )
 target_include_directories(delpsc PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc PRIVATE delpsc_psc delpsc_peers delpsc_reports CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "peers/cgal_mesh3.h"
 #include "peers/tetgen.h"
+#include "psc/atomic_file.h"
 #include "psc/errors.h"
 #include "psc/import_surface.h"
 #include "psc/mesh_io.h"
@@ -22,26 +23,47 @@ struct PeerArgs {
   double rho = 2.0;
   double angle = 60;
   double time_limit = 600;
+  std::string report;  // JSON run report
 };
+
+// TetGen bounds tet volume; match CGAL's cell_size (circumradius lambda): a
+// regular tet of circumradius r has volume 8 r^3 / (9 sqrt 3).
+TetgenOptions tetgen_options(const PeerArgs& args, double lambda) {
+  TetgenOptions o;
+  o.radius_edge = args.rho;
+  o.time_limit_s = args.time_limit;
+  o.max_volume = 8 * lambda * lambda * lambda / (9 * 1.7320508075688772);
+  return o;
+}
+
+double size_bound(const PeerArgs& args, const std::vector<Point3>& points) {
+  return args.lambda > 0 ? args.lambda : args.lambda_rel * bounding_box(points).diagonal();
+}
 
 int run_peer(const PeerArgs& args) {
   mesh_format_from_path(args.output);  // fail on a bad extension before meshing
-  ImportOptions import;
-  import.angle_deg = args.angle;
-  const Psc psc = load_psc(args.input, import);
-  const double lambda = args.lambda > 0 ? args.lambda : args.lambda_rel * bounding_box(psc.vertices).diagonal();
   PeerRun run;
-  if (args.tool == "tetgen") {
-    TetgenOptions o;
-    o.radius_edge = args.rho;
-    o.time_limit_s = args.time_limit;
-    // TetGen bounds tet volume; match CGAL's cell_size (circumradius
-    // lambda): a regular tet of circumradius r has volume 8 r^3 / (9 sqrt 3).
-    o.max_volume = 8 * lambda * lambda * lambda / (9 * 1.7320508075688772);
-    run = run_tetgen_on_psc(psc, o);
+  double lambda = 0;
+  if (args.tool == "tetgen-surface") {
+    // Volume refinement on a given boundary (e.g. DelPSC's own surface).
+    const StratifiedMesh surface = read_mesh(args.input);
+    if (surface.triangles.empty()) throw InputError("peer-input", args.input, args.input + " has no triangles to keep");
+    lambda = size_bound(args, surface.points);
+    run = run_tetgen_on_surface(surface, tetgen_options(args, lambda));
   } else {
-    run = run_cgal_mesh3(psc, CgalMesh3Options::matched(lambda, args.rho, args.angle));
+    ImportOptions import;
+    import.angle_deg = args.angle;
+    const Psc psc = load_psc(args.input, import);
+    lambda = size_bound(args, psc.vertices);
+    run = args.tool == "tetgen" ? run_tetgen_on_psc(psc, tetgen_options(args, lambda))
+                                : run_cgal_mesh3(psc, CgalMesh3Options::matched(lambda, args.rho, args.angle));
   }
+  const nlohmann::json report = {{"tool", run.tool},       {"command", run.command},
+                                 {"status", run.ok ? "ok" : "failed"}, {"message", run.message},
+                                 {"lambda", lambda},        {"rho", args.rho},
+                                 {"seconds", run.seconds},  {"peak_rss_kb", run.peak_rss_kb},
+                                 {"counts", mesh_summary(run.mesh)}};
+  if (!args.report.empty()) write_text_atomically(args.report, report.dump(1) + "\n");
   if (!run.ok) {
     std::cerr << "delpsc: " << run.tool << " failed: " << run.message << "\n";
     return kExitCheckFailed;
@@ -59,8 +81,11 @@ int run_peer(const PeerArgs& args) {
 void add_peer_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<PeerArgs>();
   CLI::App* sub = app.add_subcommand("peer", "Mesh a PSC with another mesher (TetGen or CGAL Mesh_3) for comparison");
-  sub->add_option("tool", args->tool, "tetgen or cgal")->required()->check(CLI::IsMember({"tetgen", "cgal"}));
-  sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply)")->required();
+  sub->add_option("tool", args->tool, "tetgen, cgal, or tetgen-surface (TetGen -pY keeping the triangles of a mesh)")
+      ->required()
+      ->check(CLI::IsMember({"tetgen", "cgal", "tetgen-surface"}));
+  sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface")
+      ->required();
   sub->add_option("-o,--output", args->output, "output mesh (.vtu or .mesh)")->required();
   auto* l = sub->add_option("--lambda", args->lambda, "size bound (absolute units)")->check(CLI::PositiveNumber);
   sub->add_option("--lambda-rel", args->lambda_rel, "size bound as a fraction of the bounding-box diagonal")
@@ -72,6 +97,7 @@ void add_peer_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1.0001, 100.0));
   sub->add_option("--angle", args->angle, "feature angle (degrees)")->capture_default_str()->check(CLI::Range(0.0, 180.0));
   sub->add_option("--time-limit", args->time_limit, "seconds before TetGen is killed")->capture_default_str();
+  sub->add_option("--report", args->report, "write a JSON run report (tool, switches, seconds, peak memory, counts)");
   sub->callback([&action, args] { action = [args] { return run_peer(*args); }; });
 }
 

@@ -17,6 +17,7 @@ void add_info_command(CLI::App& app, Action& action);
 void add_peer_command(CLI::App& app, Action& action);
 void add_render_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
+void add_bench_command(CLI::App& app, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
 
 }  // namespace delpsc::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::add_peer_command(app, action);
   cli::add_render_command(app, action);
   cli::add_report_command(app, action);
+  cli::add_bench_command(app, action);
   cli::add_generate_command(app, action);
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);
 

@@ -71,7 +71,8 @@ std::string number(double x) {
   return s.str();
 }
 
-// Materialises the input file of a case; "" with `error` set when it cannot.
+}  // namespace
+
 std::string materialise_input(const CorpusCase& c, const std::string& dir, const RunContext& ctx, std::string& error) {
   switch (c.source.kind) {
     case CaseSource::Kind::Cad: {
@@ -97,6 +98,8 @@ std::string materialise_input(const CorpusCase& c, const std::string& dir, const
   }
   return "";
 }
+
+namespace {
 
 // Pictures by a child `delpsc render`, under xvfb-run when no display is set.
 json render_pictures(const std::string& mesh, const std::string& dir, const RunContext& ctx, bool has_tets) {

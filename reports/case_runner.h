@@ -19,6 +19,10 @@ struct RunContext {
   bool render = true;         // pictures (xvfb-run when there is no display)
 };
 
+// Writes or finds the case's input file (generated ones go into `dir`);
+// returns its path, or "" with `error` saying why not.
+std::string materialise_input(const CorpusCase& c, const std::string& dir, const RunContext& ctx, std::string& error);
+
 // "fandisk/coarse" -> "fandisk-coarse": a file-name-safe case id.
 std::string case_id(const CorpusCase& c, const ParamSet& p);
 

@@ -1,0 +1,281 @@
+#include "reports/bench.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "harness/child_process.h"
+#include "psc/atomic_file.h"
+#include "psc/errors.h"
+#include "psc/mesh_io.h"
+#include "reports/case_runner.h"
+#include "reports/manifest.h"
+#include "reports/svg_plot.h"
+
+namespace delpsc {
+namespace {
+
+using nlohmann::json;
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+json read_json_or_null(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+std::string self_executable() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  return n > 0 ? std::string(buf, n) : "delpsc";
+}
+
+// The command that meshes `input` with `tool`, writing `output` and a JSON
+// run report; the tool's own meshing time and peak memory come from it.
+std::vector<std::string> tool_command(const std::string& tool, const std::string& bin, const std::string& input,
+                                      const std::string& output, const std::string& report, double lambda_rel,
+                                      double rho, double time_limit) {
+  if (tool == "delpsc")
+    return {bin, "mesh", input, "-o", output, "--lambda-rel", number(lambda_rel), "--rho", number(rho),
+            "--report", report, "--time-limit", number(time_limit), "--quiet"};
+  const std::string peer = tool == "cgal" ? "cgal" : tool;
+  return {bin, "peer", peer, input, "-o", output, "--lambda-rel", number(lambda_rel), "--rho", number(rho),
+          "--report", report, "--time-limit", number(time_limit)};
+}
+
+// Seconds and peak memory of the meshing itself, from the tool's report;
+// the child's wall time and maximum RSS when the report lacks them.
+void tool_figures(const json& report, const ChildResult& child, double& seconds, double& peak_kb) {
+  seconds = child.seconds;
+  peak_kb = static_cast<double>(child.peak_rss_kb);
+  if (report.is_null()) return;
+  if (report.contains("seconds")) seconds = report["seconds"].get<double>();
+  if (report.contains("peak_rss_kb") && report["peak_rss_kb"].get<double>() > 0) peak_kb = report["peak_rss_kb"];
+  // DelPSC's run report: phases and VmHWM.
+  if (report.contains("time")) {
+    double total = 0;
+    for (const auto& [phase, s] : report["time"].items())
+      if (s.is_number()) total += s.get<double>();
+    if (total > 0) seconds = total;
+  }
+  if (report.contains("peak_memory_kb")) peak_kb = report["peak_memory_kb"];
+}
+
+// Quality figures of one output, from the checker's quality details.
+json quality_of(const json& verify, double rho) {
+  json q = json::object();
+  if (verify.is_null() || !verify.contains("checks")) return q;
+  for (const json& check : verify["checks"]) {
+    if (check.value("name", "") != "quality" || !check.contains("details")) continue;
+    const json& d = check["details"];
+    if (d.contains("dihedral_deg") && d["dihedral_deg"].contains("min")) q["min_dihedral_deg"] = d["dihedral_deg"]["min"];
+    if (d.contains("radius_edge") && d["radius_edge"].contains("median")) {
+      q["radius_edge_median"] = d["radius_edge"]["median"];
+      q["radius_edge_max"] = d["radius_edge"]["max"];
+      const json& h = d["radius_edge"]["histogram"];
+      const double from = h.value("from", 0.0), to = h.value("to", 5.0);
+      const std::vector<long> counts = h.value("counts", std::vector<long>{});
+      long over = 0, all = 0;
+      for (size_t i = 0; i < counts.size(); ++i) {
+        const double lo = from + (to - from) * i / counts.size();
+        all += counts[i];
+        if (lo >= rho - 1e-12) over += counts[i];
+      }
+      if (all > 0) q["fraction_over_rho"] = static_cast<double>(over) / all;
+    }
+    for (const auto& [name, value] : check.value("figures", json::object()).items())
+      if (name.find("hausdorff") != std::string::npos) q[name] = value;
+  }
+  return q;
+}
+
+json verdicts_of(const json& verify) {
+  json v = json::object();
+  if (verify.is_null() || !verify.contains("checks")) return v;
+  for (const json& check : verify["checks"]) v[check.value("name", "?")] = check.value("status", "?");
+  return v;
+}
+
+}  // namespace
+
+json run_bench(const BenchOptions& options) {
+  if (options.out_dir.empty()) throw InputError("bench-output", "-o", "the benchmark needs an output folder (-o DIR)");
+  if (options.repeats < 1) throw InputError("bench-repeats", "--repeats", "--repeats must be at least 1");
+  for (const std::string& t : options.tools)
+    if (t != "delpsc" && t != "tetgen" && t != "tetgen-surface" && t != "cgal")
+      throw InputError("bench-tool", t, "unknown tool '" + t + "' (delpsc, tetgen, tetgen-surface, cgal)");
+  const Manifest manifest = read_manifest(options.manifest);
+  ::mkdir(options.out_dir.c_str(), 0755);
+  RunContext ctx;
+  ctx.delpsc_binary = options.delpsc_binary.empty() ? self_executable() : options.delpsc_binary;
+  ctx.cad_dir = options.cad_dir;
+  const auto slash = options.manifest.find_last_of('/');
+  ctx.manifest_dir = slash == std::string::npos ? "." : options.manifest.substr(0, slash);
+
+  json rows = json::array();
+  for (const std::string& name : options.cases) {
+    const CorpusCase* c = nullptr;
+    for (const CorpusCase& k : manifest.cases)
+      if (k.name == name) c = &k;
+    if (!c) throw InputError("bench-case", name, "no case '" + name + "' in " + options.manifest);
+    const std::string dir = options.out_dir + "/" + name;
+    ::mkdir(dir.c_str(), 0755);
+    std::string error;
+    const std::string input = materialise_input(*c, dir, ctx, error);
+    if (input.empty()) throw InputError("bench-input", name, error);
+
+    for (double lambda_rel : options.lambda_rel) {
+      const std::string tag = name + "-" + number(lambda_rel);
+      for (const std::string& tool : options.tools) {
+        // TetGen on DelPSC's surface needs DelPSC's output of this size.
+        const std::string delpsc_mesh = dir + "/delpsc-" + number(lambda_rel) + ".vtu";
+        const std::string tool_input = tool == "tetgen-surface" ? delpsc_mesh : input;
+        const std::string output = dir + "/" + tool + "-" + number(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
+        const std::string report_path = output + ".report.json";
+        std::vector<double> seconds, peaks, walls;
+        json row = {{"case", name}, {"lambda_rel", lambda_rel}, {"tool", tool}};
+        ChildResult last;
+        for (int r = 0; r < options.repeats; ++r) {
+          std::remove(report_path.c_str());
+          const auto argv = tool_command(tool, ctx.delpsc_binary, tool_input, output, report_path, lambda_rel,
+                                         options.rho, options.time_limit_s);
+          ChildLimits limits;
+          limits.seconds = options.time_limit_s + 30;
+          last = run_child(argv, limits);
+          if (r == 0) {
+            std::string cmd;
+            for (const std::string& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
+            row["command"] = cmd;
+          }
+          if (last.outcome != ChildResult::Outcome::Exited || last.exit_code != 0) break;
+          double s = 0, kb = 0;
+          tool_figures(read_json_or_null(report_path), last, s, kb);
+          seconds.push_back(s);
+          peaks.push_back(kb);
+          walls.push_back(last.seconds);
+        }
+        if (seconds.size() != static_cast<size_t>(options.repeats)) {
+          row["status"] = last.describe();
+          row["stderr"] = last.err.substr(0, 500);
+          rows.push_back(row);
+          std::cerr << "bench: " << tag << " " << tool << ": " << last.describe() << "\n";
+          continue;
+        }
+        const json report = read_json_or_null(report_path);
+        row["status"] = "ok";
+        row["mesh_seconds"] = median(seconds);
+        row["wall_seconds"] = median(walls);
+        row["peak_rss_kb"] = median(peaks);
+        row["repeats"] = options.repeats;
+        if (tool != "delpsc" && !report.is_null()) row["switches"] = report.value("command", "");
+        // Counts from the file each tool wrote, the same way for all.
+        const json summary = mesh_summary(read_mesh(output));
+        row["vertices"] = summary["points"];
+        row["tetrahedra"] = summary["tetrahedra"];
+        row["triangles"] = summary["triangles"];
+        if (options.verify) {
+          const std::string verify_json = output + ".verify.json";
+          ChildLimits limits;
+          limits.seconds = options.time_limit_s;
+          const ChildResult v = run_child({ctx.delpsc_binary, "verify", input, output, "--json", verify_json}, limits);
+          const json vj = read_json_or_null(verify_json);
+          row["verify"] = vj.is_null() ? json(v.describe()) : verdicts_of(vj);
+          row["quality"] = quality_of(vj, options.rho);
+        }
+        std::cerr << "bench: " << tag << " " << tool << ": " << row["vertices"] << " vertices in " << row["mesh_seconds"]
+                  << " s\n";
+        rows.push_back(row);
+      }
+    }
+  }
+  json bench = {{"format", "delpsc-bench"}, {"version", 1}, {"rho", options.rho}, {"repeats", options.repeats},
+                {"rows", rows}};
+  // Throughput and memory per vertex, then ratios against DelPSC for the
+  // same case and size. Each ratio is tool / DelPSC.
+  auto vps = [](const json& r) { return r["vertices"].get<double>() / std::max(1e-9, r["mesh_seconds"].get<double>()); };
+  auto kbpv = [](const json& r) { return r["peak_rss_kb"].get<double>() / std::max(1.0, r["vertices"].get<double>()); };
+  for (json& row : bench["rows"]) {
+    if (row.value("status", "") != "ok") continue;
+    row["vertices_per_second"] = vps(row);
+    row["kb_per_vertex"] = kbpv(row);
+    for (const json& base : bench["rows"]) {
+      if (base["tool"] != "delpsc" || base["case"] != row["case"] || base["lambda_rel"] != row["lambda_rel"]) continue;
+      if (base.value("status", "") != "ok") continue;
+      row["ratio_vs_delpsc"] = {{"time", row["mesh_seconds"].get<double>() / std::max(1e-9, base["mesh_seconds"].get<double>())},
+                                {"vertices_per_second", vps(row) / std::max(1e-9, vps(base))},
+                                {"kb_per_vertex", kbpv(row) / std::max(1e-9, kbpv(base))}};
+    }
+  }
+  // Plot: time against vertices per tool across the size sweep.
+  std::map<std::string, Series> per_tool;
+  for (const json& row : bench["rows"]) {
+    if (row.value("status", "") != "ok") continue;
+    Series& s = per_tool[row["tool"]];
+    s.name = row["tool"];
+    s.x.push_back(row["vertices"].get<double>());
+    s.y.push_back(row["mesh_seconds"].get<double>());
+  }
+  std::vector<Series> series;
+  for (auto& [_, s] : per_tool) series.push_back(s);
+  std::ostringstream html;
+  html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>delpsc bench</title></head><body>\n"
+       << "<h1>Comparative benchmark</h1>\n"
+       << svg_loglog("meshing time against vertices", "vertices", "seconds", series) << "\n<pre>" << bench_table(bench)
+       << "</pre>\n</body></html>\n";
+  write_text_atomically(options.out_dir + "/bench.html", html.str());
+  write_text_atomically(options.out_dir + "/bench.json", bench.dump(1) + "\n");
+  return bench;
+}
+
+std::string bench_table(const json& bench) {
+  std::ostringstream t;
+  t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
+    << std::setw(9) << "verts" << std::setw(9) << "tets" << std::setw(9) << "time s" << std::setw(10) << "verts/s"
+    << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "mindih" << std::setw(8) << ">rho"
+    << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
+  for (const json& r : bench["rows"]) {
+    t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << r.value("lambda_rel", 0.0) << std::setw(16)
+      << r.value("tool", "") << std::right << std::fixed;
+    if (r.value("status", "") != "ok") {
+      t << "  " << r.value("status", "") << "\n";
+      continue;
+    }
+    const json q = r.value("quality", json::object());
+    const json ratio = r.value("ratio_vs_delpsc", json::object());
+    t << std::setw(9) << r.value("vertices", 0L) << std::setw(9) << r.value("tetrahedra", 0L) << std::setprecision(3)
+      << std::setw(9) << r.value("mesh_seconds", 0.0) << std::setprecision(0) << std::setw(10)
+      << r.value("vertices_per_second", 0.0) << std::setprecision(1) << std::setw(9)
+      << r.value("peak_rss_kb", 0.0) / 1024 << std::setprecision(2) << std::setw(8) << r.value("kb_per_vertex", 0.0)
+      << std::setprecision(1) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(3) << std::setw(8)
+      << q.value("fraction_over_rho", NAN) << std::setprecision(2) << std::setw(9) << ratio.value("time", NAN)
+      << std::setw(10) << ratio.value("vertices_per_second", NAN) << std::setw(9) << ratio.value("kb_per_vertex", NAN)
+      << "  ";
+    if (r.contains("verify") && r["verify"].is_object())
+      for (const auto& [check, status] : r["verify"].items()) t << check << ":" << status.get<std::string>() << " ";
+    t << "\n";
+  }
+  return t.str();
+}
+
+}  // namespace delpsc
