@@ -16,11 +16,12 @@ cd "$(dirname "$0")/.."
 #   libgudhi-dev        an independent Betti computation the topology tests compare against
 #   libeigen3-dev libtbb-dev  optional CGAL back-ends
 #   ccache              fast rebuilds of the CGAL-heavy translation units
-#   xvfb                headless rendering for reports
+#   xvfb                headless rendering for reports (VTK pictures)
+#   chromium            the report page is checked in a headless browser
 #   cmake g++ make      the build
 PACKAGES=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcgal-demo
   tetgen libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
-  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev xvfb)
+  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev xvfb xauth libgl1-mesa-dri chromium)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
