@@ -13,6 +13,7 @@
 #include "harness/child_process.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
+#include "reports/run_files.h"
 #include "psc/mesh_io.h"
 #include "reports/case_runner.h"
 #include "reports/manifest.h"
@@ -23,32 +24,10 @@ namespace {
 
 using nlohmann::json;
 
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
-json read_json_or_null(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return nullptr;
-  }
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-std::string self_executable() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  return n > 0 ? std::string(buf, n) : "delpsc";
 }
 
 // The command that meshes `input` with `tool`, writing `output` and a JSON
@@ -57,11 +36,11 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
                                       const std::string& output, const std::string& report, double lambda_rel,
                                       double rho, double time_limit) {
   if (tool == "delpsc")
-    return {bin, "mesh", input, "-o", output, "--lambda-rel", number(lambda_rel), "--rho", number(rho),
-            "--report", report, "--time-limit", number(time_limit), "--quiet"};
+    return {bin, "mesh", input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
+            "--report", report, "--time-limit", number_text(time_limit), "--quiet"};
   const std::string peer = tool == "cgal" ? "cgal" : tool;
-  return {bin, "peer", peer, input, "-o", output, "--lambda-rel", number(lambda_rel), "--rho", number(rho),
-          "--report", report, "--time-limit", number(time_limit)};
+  return {bin, "peer", peer, input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
+          "--report", report, "--time-limit", number_text(time_limit)};
 }
 
 // Seconds and peak memory of the meshing itself, from the tool's report;
@@ -126,7 +105,7 @@ json run_bench(const BenchOptions& options) {
     if (t != "delpsc" && t != "tetgen" && t != "tetgen-surface" && t != "cgal")
       throw InputError("bench-tool", t, "unknown tool '" + t + "' (delpsc, tetgen, tetgen-surface, cgal)");
   const Manifest manifest = read_manifest(options.manifest);
-  ::mkdir(options.out_dir.c_str(), 0755);
+  make_dirs(options.out_dir);
   RunContext ctx;
   ctx.delpsc_binary = options.delpsc_binary.empty() ? self_executable() : options.delpsc_binary;
   ctx.cad_dir = options.cad_dir;
@@ -140,18 +119,18 @@ json run_bench(const BenchOptions& options) {
       if (k.name == name) c = &k;
     if (!c) throw InputError("bench-case", name, "no case '" + name + "' in " + options.manifest);
     const std::string dir = options.out_dir + "/" + name;
-    ::mkdir(dir.c_str(), 0755);
+    make_dirs(dir);
     std::string error;
     const std::string input = materialise_input(*c, dir, ctx, error);
     if (input.empty()) throw InputError("bench-input", name, error);
 
     for (double lambda_rel : options.lambda_rel) {
-      const std::string tag = name + "-" + number(lambda_rel);
+      const std::string tag = name + "-" + number_text(lambda_rel);
       for (const std::string& tool : options.tools) {
         // TetGen on DelPSC's surface needs DelPSC's output of this size.
-        const std::string delpsc_mesh = dir + "/delpsc-" + number(lambda_rel) + ".vtu";
+        const std::string delpsc_mesh = dir + "/delpsc-" + number_text(lambda_rel) + ".vtu";
         const std::string tool_input = tool == "tetgen-surface" ? delpsc_mesh : input;
-        const std::string output = dir + "/" + tool + "-" + number(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
+        const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
         const std::string report_path = output + ".report.json";
         std::vector<double> seconds, peaks, walls;
         json row = {{"case", name}, {"lambda_rel", lambda_rel}, {"tool", tool}};
@@ -170,7 +149,7 @@ json run_bench(const BenchOptions& options) {
           }
           if (last.outcome != ChildResult::Outcome::Exited || last.exit_code != 0) break;
           double s = 0, kb = 0;
-          tool_figures(read_json_or_null(report_path), last, s, kb);
+          tool_figures(read_json_file(report_path), last, s, kb);
           seconds.push_back(s);
           peaks.push_back(kb);
           walls.push_back(last.seconds);
@@ -182,7 +161,7 @@ json run_bench(const BenchOptions& options) {
           std::cerr << "bench: " << tag << " " << tool << ": " << last.describe() << "\n";
           continue;
         }
-        const json report = read_json_or_null(report_path);
+        const json report = read_json_file(report_path);
         row["status"] = "ok";
         row["mesh_seconds"] = median(seconds);
         row["wall_seconds"] = median(walls);
@@ -199,7 +178,7 @@ json run_bench(const BenchOptions& options) {
           ChildLimits limits;
           limits.seconds = options.time_limit_s;
           const ChildResult v = run_child({ctx.delpsc_binary, "verify", input, output, "--json", verify_json}, limits);
-          const json vj = read_json_or_null(verify_json);
+          const json vj = read_json_file(verify_json);
           row["verify"] = vj.is_null() ? json(v.describe()) : verdicts_of(vj);
           row["quality"] = quality_of(vj, options.rho);
         }

@@ -11,6 +11,7 @@
 #include "generators/generators.h"
 #include "harness/child_process.h"
 #include "psc/errors.h"
+#include "reports/run_files.h"
 #include "psc/mesh_io.h"
 #include "psc/psc_json.h"
 
@@ -22,16 +23,6 @@ using nlohmann::json;
 bool file_exists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
-}
-
-json read_json_or_null(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return nullptr;
-  }
 }
 
 std::string outcome_of(const ChildResult& r) {
@@ -63,12 +54,6 @@ std::string fill(std::string s, const std::map<std::string, std::string>& values
   for (const auto& [key, value] : values)
     for (size_t pos = 0; (pos = s.find(key, pos)) != std::string::npos; pos += value.size()) s.replace(pos, key.size(), value);
   return s;
-}
-
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
 }
 
 }  // namespace
@@ -133,8 +118,7 @@ std::string case_id(const CorpusCase& c, const ParamSet& p) {
 json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   const std::string id = case_id(c, p);
   const std::string dir = ctx.report_dir + "/cases/" + id;
-  ::mkdir((ctx.report_dir + "/cases").c_str(), 0755);
-  ::mkdir(dir.c_str(), 0755);
+  make_dirs(dir);
   json rec = {{"id", id},
               {"case", c.name},
               {"params", {{"name", p.name}, {"lambda_rel", p.lambda_rel}, {"rho", p.rho}, {"surface_only", p.surface_only},
@@ -157,14 +141,14 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   const std::string mesh = dir + "/mesh.vtu", mesh_report = dir + "/mesh.json";
   std::vector<std::string> argv;
   const std::map<std::string, std::string> values = {{"{input}", input},         {"{output}", mesh},
-                                                     {"{report}", mesh_report},  {"{lambda_rel}", number(p.lambda_rel)},
-                                                     {"{rho}", number(p.rho)},
+                                                     {"{report}", mesh_report},  {"{lambda_rel}", number_text(p.lambda_rel)},
+                                                     {"{rho}", number_text(p.rho)},
                                                      {"{delpsc}", ctx.delpsc_binary}};
   if (!c.mesh_command.empty()) {
     for (const std::string& a : c.mesh_command) argv.push_back(fill(a, values));
   } else {
-    argv = {ctx.delpsc_binary, "mesh", input, "-o", mesh, "--lambda-rel", number(p.lambda_rel), "--rho", number(p.rho),
-            "--report", mesh_report, "--time-limit", number(p.time_limit_s), "--quiet"};
+    argv = {ctx.delpsc_binary, "mesh", input, "-o", mesh, "--lambda-rel", number_text(p.lambda_rel), "--rho", number_text(p.rho),
+            "--report", mesh_report, "--time-limit", number_text(p.time_limit_s), "--quiet"};
     if (p.surface_only) argv.push_back("--surface-only");
   }
   ChildLimits limits;
@@ -173,7 +157,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   limits.memory_mb = p.memory_mb;
   const ChildResult meshed = run_child(argv, limits);
   rec["mesh"] = step_record(meshed, argv);
-  if (json r = read_json_or_null(mesh_report); !r.is_null()) {
+  if (json r = read_json_file(mesh_report); !r.is_null()) {
     rec["mesh"]["report"] = r;
     if (r.contains("status") && r["status"] == "budget_exhausted") rec["mesh"]["outcome"] = "budget_exhausted";
   }
@@ -198,7 +182,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   const ChildResult verified = run_child(vargv, limits);
   rec["verify"] = step_record(verified, vargv);
   json checks = json::object();
-  if (json v = read_json_or_null(verify_json); !v.is_null() && v.contains("checks")) {
+  if (json v = read_json_file(verify_json); !v.is_null() && v.contains("checks")) {
     for (const json& check : v["checks"]) {
       json summary = {{"status", check.value("status", "?")}, {"total_findings", check.value("total_findings", 0)}};
       if (check.contains("figures")) summary["figures"] = check["figures"];
@@ -229,7 +213,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
     const double n = rec["counts"].value(key, -1.0);
     const bool met = n >= range[0] && n <= range[1];
     all_met = all_met && met;
-    expectations.push_back({{"what", key + " in [" + number(range[0]) + ", " + number(range[1]) + "]"}, {"met", met},
+    expectations.push_back({{"what", key + " in [" + number_text(range[0]) + ", " + number_text(range[1]) + "]"}, {"met", met},
                             {"found", n}});
   }
   rec["expectations"] = expectations;

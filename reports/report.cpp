@@ -18,6 +18,7 @@
 #include "harness/child_process.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
+#include "reports/run_files.h"
 #include "reports/case_runner.h"
 #include "reports/html_report.h"
 #include "reports/manifest.h"
@@ -31,27 +32,11 @@ namespace {
 
 using nlohmann::json;
 
-std::string self_executable() {
-  char buf[4096];
-  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
-  return n > 0 ? std::string(buf, n) : "delpsc";
-}
-
 std::string now_text() {
   const std::time_t t = std::time(nullptr);
   char buf[64];
   std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   return buf;
-}
-
-void make_dirs(const std::string& path) {
-  std::string partial;
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i == path.size() || path[i] == '/') {
-      if (!partial.empty()) ::mkdir(partial.c_str(), 0755);
-    }
-    if (i < path.size()) partial += path[i];
-  }
 }
 
 std::string dirname_of(const std::string& path) {
@@ -63,16 +48,6 @@ std::string basename_of(std::string path) {
   while (path.size() > 1 && path.back() == '/') path.pop_back();
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return nullptr;
-  }
 }
 
 // The newest other report beside out_dir (folders sort by their date names).
