@@ -1,0 +1,52 @@
+// What every check reads: the PSC, its incidences and geometry, and the mesh
+// (relabelled by geometry when its labels are foreign), grouped by element.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "psc/incidence.h"
+#include "verify/input_geometry.h"
+#include "verify/verify.h"
+
+namespace delpsc {
+
+struct VerifyContext {
+  const Psc& psc;
+  const StratifiedMesh& mesh;  // labels are this project's (or were assigned)
+  const VerifyOptions& options;
+  const Incidences& inc;
+  const InputGeometry& geometry;
+  double tol = 0;  // absolute: options.tolerance_rel * diagonal
+
+  // Mesh cells (indices into mesh.edges / triangles / tets) per element.
+  std::vector<std::vector<int>> curve_edges, patch_triangles, volume_tets;
+  // Mesh vertex of each PSC corner (from the corner cells), -1 when absent.
+  std::vector<int> corner_vertex;
+  // Cells whose label is -1 (a foreign cell no element could claim).
+  std::vector<int> unassigned_edges, unassigned_triangles, unassigned_tets;
+};
+
+// Adds a finding to r (listing it while under the cap) and marks r failed.
+void add_finding(CheckResult& r, const VerifyContext& ctx, std::string kind, std::string element,
+                 std::vector<int> simplex, std::string message);
+
+// The checks, one per file (check_*.cpp).
+CheckResult check_vertices(const VerifyContext& ctx);
+CheckResult check_manifold(const VerifyContext& ctx);
+CheckResult check_boundary(const VerifyContext& ctx);
+CheckResult check_topology(const VerifyContext& ctx);
+CheckResult check_tbp(const VerifyContext& ctx);
+CheckResult check_quality(const VerifyContext& ctx);
+
+// Assigns the cells of a foreign mesh to elements by geometry (assign_labels.cpp);
+// appends to notes what it did.
+StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& mesh, const InputGeometry& geometry,
+                                         double tol, std::vector<std::string>& notes);
+
+inline std::string curve_name(int c) { return element_name(Stratum::Curve, c); }
+inline std::string patch_name(int p) { return element_name(Stratum::Patch, p); }
+inline std::string volume_name(int v) { return element_name(Stratum::Volume, v); }
+inline std::string corner_name(int k) { return element_name(Stratum::Corner, k); }
+
+}  // namespace delpsc

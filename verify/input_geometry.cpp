@@ -1,0 +1,258 @@
+// CGAL AABB trees over the input: one per patch for distances, one over all
+// triangles for crossings. Epick: filtered exact predicates decide whether a
+// query meets a triangle; the crossing point itself is constructed in doubles.
+#include "verify/input_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace delpsc {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = K::Point_3;
+using V3 = K::Vector_3;
+using T3 = K::Triangle_3;
+using Tris = std::vector<T3>;
+using Primitive = CGAL::AABB_triangle_primitive<K, Tris::const_iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+P3 cg(const Point3& p) { return P3(p[0], p[1], p[2]); }
+Point3 pl(const P3& p) { return {p.x(), p.y(), p.z()}; }
+
+// The triangles' tree, built once; empty sets answer infinity.
+struct TriangleTree {
+  Tris tris;
+  Tree tree;
+  void build() {
+    if (tris.empty()) return;
+    tree.insert(tris.begin(), tris.end());
+    tree.build();
+    tree.accelerate_distance_queries();
+  }
+};
+
+}  // namespace
+
+struct TriangleSetDistance::Impl {
+  TriangleTree t;
+};
+
+TriangleSetDistance::TriangleSetDistance(const std::vector<Point3>& points,
+                                         const std::vector<std::array<int, 3>>& triangles)
+    : impl_(std::make_unique<Impl>()) {
+  for (const auto& tr : triangles) impl_->t.tris.emplace_back(cg(points[tr[0]]), cg(points[tr[1]]), cg(points[tr[2]]));
+  impl_->t.build();
+}
+TriangleSetDistance::~TriangleSetDistance() = default;
+TriangleSetDistance::TriangleSetDistance(TriangleSetDistance&&) noexcept = default;
+
+double TriangleSetDistance::distance(const Point3& p) const {
+  if (impl_->t.tris.empty()) return std::numeric_limits<double>::infinity();
+  return std::sqrt(impl_->t.tree.squared_distance(cg(p)));
+}
+Point3 TriangleSetDistance::closest(const Point3& p) const {
+  if (impl_->t.tris.empty()) return p;
+  return pl(impl_->t.tree.closest_point(cg(p)));
+}
+
+struct InputGeometry::Impl {
+  const Psc* psc = nullptr;
+  std::vector<std::unique_ptr<TriangleTree>> patch_trees;
+  TriangleTree all;
+  std::vector<int> all_patch;  // patch of each triangle of `all`
+  std::vector<std::vector<double>> curve_arc;  // cumulative length at each curve vertex (closed: one more)
+
+  // Closest point on segment a-b to p: (squared distance, parameter in [0,1]).
+  static std::pair<double, double> seg_closest(const Point3& a, const Point3& b, const Point3& p) {
+    double ab[3], ap[3], len2 = 0, dot = 0;
+    for (int k = 0; k < 3; ++k) {
+      ab[k] = b[k] - a[k];
+      ap[k] = p[k] - a[k];
+      len2 += ab[k] * ab[k];
+      dot += ab[k] * ap[k];
+    }
+    const double t = len2 > 0 ? std::clamp(dot / len2, 0.0, 1.0) : 0.0;
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = a[k] + t * ab[k] - p[k];
+      d2 += e * e;
+    }
+    return {d2, t};
+  }
+  // (squared distance, arc parameter) of p to curve c.
+  std::pair<double, double> curve_closest(int c, const Point3& p) const {
+    const Curve& curve = psc->curves[c];
+    const int ne = curve.edge_count();
+    double best = std::numeric_limits<double>::infinity(), param = 0;
+    const int n = static_cast<int>(curve.vertices.size());
+    if (ne <= 0 && n > 0) {
+      const auto r = seg_closest(psc->vertices[curve.vertices[0]], psc->vertices[curve.vertices[0]], p);
+      return {r.first, 0.0};
+    }
+    for (int i = 0; i < ne; ++i) {
+      const Point3& a = psc->vertices[curve.vertices[i]];
+      const Point3& b = psc->vertices[curve.vertices[(i + 1) % n]];
+      const auto [d2, t] = seg_closest(a, b, p);
+      if (d2 < best) {
+        best = d2;
+        param = curve_arc[c][i] + t * (curve_arc[c][i + 1] - curve_arc[c][i]);
+      }
+    }
+    return {best, param};
+  }
+
+  template <typename Query>
+  std::vector<PatchHit> hits(const Query& q, const P3& source, double length_scale, double merge_eps) const {
+    std::vector<PatchHit> out;
+    if (all.tris.empty()) return out;
+    using Inter = typename Tree::template Intersection_and_primitive_id<Query>::Type;
+    std::vector<Inter> found;
+    all.tree.all_intersections(q, std::back_inserter(found));
+    for (const auto& f : found) {
+      const int tri = static_cast<int>(f.second - all.tris.begin());
+      P3 x;
+      if (const P3* p = boost::get<P3>(&f.first)) {
+        x = *p;
+      } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&f.first)) {
+        x = CGAL::midpoint(s->source(), s->target());  // coplanar: one representative point
+      } else {
+        continue;
+      }
+      const double t = std::sqrt(CGAL::squared_distance(source, x)) / length_scale;
+      out.push_back({all_patch[tri], t, pl(x)});
+    }
+    std::sort(out.begin(), out.end(), [](const PatchHit& a, const PatchHit& b) {
+      return a.patch != b.patch ? a.patch < b.patch : a.t < b.t;
+    });
+    // One crossing through a shared edge or vertex is found once per triangle.
+    std::vector<PatchHit> merged;
+    for (const auto& h : out)
+      if (merged.empty() || merged.back().patch != h.patch || std::abs(h.t - merged.back().t) * length_scale > merge_eps)
+        merged.push_back(h);
+    std::sort(merged.begin(), merged.end(), [](const PatchHit& a, const PatchHit& b) {
+      return a.t != b.t ? a.t < b.t : a.patch < b.patch;
+    });
+    return merged;
+  }
+
+  // Ray parity for volume v along one direction.
+  bool parity_inside(int v, const Point3& p, const V3& dir, double eps) const {
+    const K::Ray_3 ray(cg(p), dir);
+    const auto hs = hits(ray, cg(p), 1.0, eps);
+    std::vector<double> ts;
+    for (const auto& h : hs) {
+      const auto& vols = psc->patches[h.patch].volumes;
+      if ((vols[0] == v) != (vols[1] == v)) ts.push_back(h.t);
+    }
+    std::sort(ts.begin(), ts.end());
+    int count = 0;
+    for (size_t i = 0; i < ts.size(); ++i)
+      if (i == 0 || ts[i] - ts[i - 1] > eps) ++count;
+    return count % 2 == 1;
+  }
+};
+
+InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
+  impl_->psc = &psc;
+  diagonal_ = bounding_box(psc.vertices).diagonal();
+  for (size_t pi = 0; pi < psc.patches.size(); ++pi) {
+    auto tree = std::make_unique<TriangleTree>();
+    for (const auto& tr : psc.patches[pi].triangles) {
+      const T3 t(cg(psc.vertices[tr[0]]), cg(psc.vertices[tr[1]]), cg(psc.vertices[tr[2]]));
+      if (t.is_degenerate()) continue;  // AABB queries need proper triangles
+      tree->tris.push_back(t);
+      impl_->all.tris.push_back(t);
+      impl_->all_patch.push_back(static_cast<int>(pi));
+    }
+    tree->build();
+    impl_->patch_trees.push_back(std::move(tree));
+  }
+  impl_->all.build();
+  for (const Curve& c : psc.curves) {
+    std::vector<double> arc{0.0};
+    const int n = static_cast<int>(c.vertices.size());
+    for (int i = 0; i < c.edge_count(); ++i) {
+      const auto& a = psc.vertices[c.vertices[i]];
+      const auto& b = psc.vertices[c.vertices[(i + 1) % n]];
+      arc.push_back(arc.back() + std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                           (a[2] - b[2]) * (a[2] - b[2])));
+    }
+    impl_->curve_arc.push_back(arc);
+  }
+}
+InputGeometry::~InputGeometry() = default;
+
+double InputGeometry::patch_distance(int patch, const Point3& p) const {
+  const auto& t = *impl_->patch_trees[patch];
+  if (t.tris.empty()) return std::numeric_limits<double>::infinity();
+  return std::sqrt(t.tree.squared_distance(cg(p)));
+}
+Point3 InputGeometry::patch_closest(int patch, const Point3& p) const {
+  const auto& t = *impl_->patch_trees[patch];
+  if (t.tris.empty()) return p;
+  return pl(t.tree.closest_point(cg(p)));
+}
+double InputGeometry::curve_distance(int curve, const Point3& p) const {
+  return std::sqrt(impl_->curve_closest(curve, p).first);
+}
+double InputGeometry::curve_parameter(int curve, const Point3& p) const { return impl_->curve_closest(curve, p).second; }
+double InputGeometry::curve_length(int curve) const { return impl_->curve_arc[curve].back(); }
+
+std::pair<int, double> InputGeometry::nearest_patch(const Point3& p) const {
+  if (impl_->all.tris.empty()) return {-1, std::numeric_limits<double>::infinity()};
+  const auto [x, id] = impl_->all.tree.closest_point_and_primitive(cg(p));
+  return {impl_->all_patch[id - impl_->all.tris.begin()], std::sqrt(CGAL::squared_distance(x, cg(p)))};
+}
+std::pair<int, double> InputGeometry::nearest_curve(const Point3& p) const {
+  std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
+  for (size_t c = 0; c < impl_->psc->curves.size(); ++c) {
+    const double d = curve_distance(static_cast<int>(c), p);
+    if (d < best.second) best = {static_cast<int>(c), d};
+  }
+  return best;
+}
+
+// Three fixed, generic (irrational-looking) directions: a ray through a
+// triangle edge in one of them is unlikely to do so in the others.
+static const V3 kDirs[3] = {V3(0.5773, 0.5812, 0.5731), V3(-0.3127, 0.8711, -0.3789), V3(0.7071, -0.1237, -0.6963)};
+
+bool InputGeometry::in_volume(int volume, const Point3& p, double tol) const {
+  for (size_t pi = 0; pi < impl_->psc->patches.size(); ++pi) {
+    const auto& vols = impl_->psc->patches[pi].volumes;
+    if ((vols[0] == volume || vols[1] == volume) && patch_distance(static_cast<int>(pi), p) <= tol) return true;
+  }
+  int votes = 0;
+  for (const V3& d : kDirs) votes += impl_->parity_inside(volume, p, d, 1e-12 * diagonal_) ? 1 : 0;
+  return votes >= 2;
+}
+
+int InputGeometry::volume_containing(const Point3& p) const {
+  for (size_t v = 0; v < impl_->psc->volumes.size(); ++v) {
+    int votes = 0;
+    for (const V3& d : kDirs) votes += impl_->parity_inside(static_cast<int>(v), p, d, 1e-12 * diagonal_) ? 1 : 0;
+    if (votes >= 2) return static_cast<int>(v);
+  }
+  return -1;
+}
+
+std::vector<PatchHit> InputGeometry::segment_hits(const Point3& a, const Point3& b) const {
+  const P3 pa = cg(a), pb = cg(b);
+  if (pa == pb) return {};
+  const double len = std::sqrt(CGAL::squared_distance(pa, pb));
+  return impl_->hits(K::Segment_3(pa, pb), pa, len, 1e-12 * diagonal_);
+}
+std::vector<PatchHit> InputGeometry::ray_hits(const Point3& source, const Point3& direction) const {
+  const P3 s = cg(source);
+  const V3 d(direction[0], direction[1], direction[2]);
+  if (d == CGAL::NULL_VECTOR) return {};
+  return impl_->hits(K::Ray_3(s, d), s, 1.0, 1e-12 * diagonal_);
+}
+
+}  // namespace delpsc

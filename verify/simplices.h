@@ -1,0 +1,70 @@
+// Small combinatorial helpers shared by the checks: sorted simplex keys and
+// deterministic grouping (sorting, never iterating unordered containers).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace delpsc {
+
+template <size_t N>
+std::array<int, N> sorted_key(std::array<int, N> a) {
+  std::sort(a.begin(), a.end());
+  return a;
+}
+
+inline std::array<int, 2> edge_key(int a, int b) { return a < b ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a}; }
+
+// (key, owner) pairs grouped by key: the owners of each distinct key in order.
+template <size_t N>
+struct KeyGroups {
+  std::vector<std::array<int, N>> keys;
+  std::vector<std::vector<int>> owners;
+};
+
+template <size_t N>
+KeyGroups<N> group_keys(std::vector<std::pair<std::array<int, N>, int>> items) {
+  std::sort(items.begin(), items.end());
+  KeyGroups<N> g;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (i == 0 || items[i].first != items[i - 1].first) {
+      g.keys.push_back(items[i].first);
+      g.owners.emplace_back();
+    }
+    g.owners.back().push_back(items[i].second);
+  }
+  return g;
+}
+
+// "(3, 7, 9)" for messages.
+template <typename C>
+std::string simplex_text(const C& c) {
+  std::string s = "(";
+  bool first = true;
+  for (int v : c) {
+    if (!first) s += ", ";
+    s += std::to_string(v);
+    first = false;
+  }
+  return s + ")";
+}
+
+// Union-find over 0..n-1, for connected components.
+class UnionFind {
+ public:
+  explicit UnionFind(int n) : parent_(n) {
+    for (int i = 0; i < n; ++i) parent_[i] = i;
+  }
+  int find(int x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+}  // namespace delpsc

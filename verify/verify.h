@@ -1,0 +1,92 @@
+// Independent checkers of a stratified mesh against its PSC (issue 4).
+// Everything is recomputed from the two inputs; nothing the mesher said is
+// trusted. Plain types only: CGAL and PHAT stay inside the .cpp files.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "psc/psc.h"
+#include "psc/stratified_mesh.h"
+
+namespace delpsc {
+
+enum class CheckStatus { Pass, Fail, NotApplicable };
+const char* check_status_name(CheckStatus status);  // "pass", "fail", "n/a"
+
+// One offending element or simplex. `kind` is a stable id that tests and
+// scripts match on (e.g. "edge-in-three-triangles"); `element` the input
+// element ("patch:3") or "mesh"; `simplex` the mesh vertex indices involved.
+struct Finding {
+  std::string kind;
+  std::string element;
+  std::vector<int> simplex;
+  std::string message;
+};
+
+struct CheckResult {
+  std::string name;  // "vertices", "manifold", "boundary", "topology", "tbp", "quality"
+  CheckStatus status = CheckStatus::Pass;
+  std::vector<Finding> findings;  // the first VerifyOptions::max_findings of them
+  int total_findings = 0;         // all of them; a failing check has at least one
+  // Named figures in a fixed order (counts, extremes, distances).
+  std::vector<std::pair<std::string, double>> figures;
+  std::vector<std::string> notes;  // what was not applicable or approximated, and why
+  nlohmann::json details = nlohmann::json::object();  // per-element tables, histograms
+
+  // Number of findings of this kind (optionally on this element) among the listed ones.
+  int count(const std::string& kind, const std::string& element = "") const;
+  // The figure's value, or NaN when absent.
+  double figure(const std::string& name) const;
+};
+
+struct QualityThresholds {
+  // 0 disables a threshold; quality then only reports figures and passes.
+  double max_radius_edge = 0;         // tetrahedra
+  double min_dihedral_deg = 0;        // tetrahedra
+  double min_triangle_angle_deg = 0;  // patch triangles
+  double max_hausdorff_rel = 0;       // relative to the PSC's bounding-box diagonal
+};
+
+struct VerifyOptions {
+  // Checks to run, by name; empty means all of them in the order of all_check_names().
+  std::vector<std::string> checks;
+  // A vertex lies on an element when within this fraction of the PSC's
+  // bounding-box diagonal of its input geometry.
+  double tolerance_rel = 1e-6;
+  int max_findings = 50;  // per check; the rest are counted only
+  QualityThresholds quality;
+};
+
+struct VerifyReport {
+  std::vector<CheckResult> checks;
+  // Whole-run remarks, e.g. that labels were assigned by geometry.
+  std::vector<std::string> notes;
+  bool labels_assigned_by_geometry = false;
+  bool passed() const;  // no requested check failed (n/a does not fail)
+  const CheckResult* find(const std::string& name) const;  // nullptr when not run
+};
+
+// "vertices", "manifold", "boundary", "topology", "tbp", "quality".
+const std::vector<std::string>& all_check_names();
+
+// Runs the requested checks. Preconditions: psc passed validate(). Throws
+// InputError when options name an unknown check, when a mesh cell uses a
+// vertex index out of range, or when a trusted label names an element the
+// PSC does not have. A mesh with labels_trusted = false (a foreign Medit
+// file) has its cells assigned to elements by geometry first, and the report
+// says so; without weights `tbp` is reported as not applicable. Never stops
+// at the first failure.
+VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& mesh,
+                         const VerifyOptions& options = {});
+
+// The full report as JSON (every finding listed, figures, notes, details).
+nlohmann::json report_to_json(const VerifyReport& report);
+
+// A human-readable table: one line per check, then the first findings.
+std::string report_to_table(const VerifyReport& report, int findings_per_check = 10);
+
+}  // namespace delpsc
