@@ -69,6 +69,15 @@ void check_curve(const VerifyContext& ctx, int c, CheckResult& r, int& bad) {
   for (const auto& e : edges) verts.insert(verts.end(), e.begin(), e.end());
   for (int k : cc)
     if (k >= 0 && ctx.corner_vertex[k] >= 0) verts.push_back(ctx.corner_vertex[k]);
+  // And every vertex of the incident patches' meshes that lies on the curve:
+  // a vertex the curve mesh skips still breaks adjacency.
+  std::vector<int> candidates;
+  for (int p : ctx.inc.curve_patches[c])
+    for (int t : ctx.patch_triangles[p]) candidates.insert(candidates.end(), m.triangles[t].v.begin(), m.triangles[t].v.end());
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  for (int v : candidates)
+    if (ctx.geometry.curve_distance(c, m.points[v]) <= ctx.tol) verts.push_back(v);
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
   std::vector<std::pair<double, int>> order;

@@ -2,6 +2,8 @@
 // (relabelled by geometry when its labels are foreign), grouped by element.
 #pragma once
 
+#include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,15 @@ CheckResult check_boundary(const VerifyContext& ctx);
 CheckResult check_topology(const VerifyContext& ctx);
 CheckResult check_tbp(const VerifyContext& ctx);
 CheckResult check_quality(const VerifyContext& ctx);
+
+// The restricted Delaunay complex Del S|D found while judging tbp.
+struct RestrictedSets {
+  std::vector<std::set<std::array<int, 2>>> curve_edges;
+  std::vector<std::set<std::array<int, 3>>> patch_triangles;
+  std::vector<std::set<std::array<int, 4>>> volume_tets;
+};
+// check_tbp, also filling *out (when not null) with Del S|D.
+CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out);
 
 // Assigns the cells of a foreign mesh to elements by geometry (assign_labels.cpp);
 // appends to notes what it did.

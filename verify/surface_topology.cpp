@@ -54,7 +54,6 @@ std::vector<SurfaceComponent> analyze_surface(const std::vector<std::array<int, 
 
   // Orientation propagation over manifold edges.
   std::vector<std::vector<std::pair<int, int>>> adj(nt);  // (neighbour, must flip relative)
-  std::vector<std::pair<std::array<int, 1>, int>> boundary_vertex_uses;
   std::vector<std::array<int, 2>> boundary_edges;
   for (size_t i = 0; i < edges.keys.size(); ++i) {
     const auto& owners = edges.owners[i];
@@ -98,8 +97,7 @@ std::vector<SurfaceComponent> analyze_surface(const std::vector<std::array<int, 
   auto bindex = [&](int v) { return static_cast<int>(std::lower_bound(bverts.begin(), bverts.end(), v) - bverts.begin()); };
   UnionFind buf(static_cast<int>(bverts.size()));
   for (const auto& e : boundary_edges) buf.unite(bindex(e[0]), bindex(e[1]));
-  // Map each boundary vertex to the component of any triangle using it.
-  std::vector<int> seen_root(bverts.size(), 0);
+  // Each boundary loop counted once, at its root, in the component of a triangle using it.
   for (size_t i = 0; i < verts.keys.size(); ++i) {
     const int v = verts.keys[i][0];
     const auto it = std::lower_bound(bverts.begin(), bverts.end(), v);

@@ -150,4 +150,49 @@ VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& input_mesh, const
   return report;
 }
 
+StratifiedMesh restricted_delaunay_complex(const Psc& psc, const std::vector<Point3>& points,
+                                           const std::vector<double>& weights, const VerifyOptions& options) {
+  if (points.size() != weights.size())
+    throw InputError("mesh-weights", "points", "restricted_delaunay_complex: " + std::to_string(points.size()) +
+                                                   " points but " + std::to_string(weights.size()) + " weights");
+  StratifiedMesh mesh;
+  mesh.points = points;
+  mesh.weights = weights;
+  mesh.point_dimension.assign(points.size(), -1);
+  const InputGeometry geometry(psc);
+  const Incidences inc = derive_incidences(psc);
+  const double tol = options.tolerance_rel * geometry.diagonal();
+  VerifyContext ctx{psc, mesh, options, inc, geometry, tol, {}, {}, {}, {}, {}, {}, {}};
+  ctx.curve_edges.resize(psc.curves.size());
+  ctx.patch_triangles.resize(psc.patches.size());
+  ctx.volume_tets.resize(psc.volumes.size());
+  ctx.corner_vertex.assign(psc.corners.size(), -1);
+  RestrictedSets rs;
+  run_tbp(ctx, &rs);
+  StratifiedMesh out = mesh;
+  for (size_t k = 0; k < psc.corners.size(); ++k) {
+    const Point3& q = psc.vertices[psc.corners[k]];
+    for (size_t v = 0; v < points.size(); ++v)
+      if (std::hypot(points[v][0] - q[0], points[v][1] - q[1], points[v][2] - q[2]) <= tol) {
+        out.corners.push_back({static_cast<int>(v), static_cast<int>(k)});
+        break;
+      }
+  }
+  for (size_t c = 0; c < rs.curve_edges.size(); ++c)
+    for (const auto& e : rs.curve_edges[c]) out.edges.push_back({e, static_cast<int>(c)});
+  for (size_t p = 0; p < rs.patch_triangles.size(); ++p)
+    for (const auto& t : rs.patch_triangles[p]) out.triangles.push_back({t, static_cast<int>(p)});
+  for (size_t v = 0; v < rs.volume_tets.size(); ++v)
+    for (auto t : rs.volume_tets[v]) {
+      // Positively oriented, as a mesher would write them.
+      const auto& a = points[t[0]];
+      double u[3], w[3], x[3];
+      for (int k = 0; k < 3; ++k) u[k] = points[t[1]][k] - a[k], w[k] = points[t[2]][k] - a[k], x[k] = points[t[3]][k] - a[k];
+      const double det = u[0] * (w[1] * x[2] - w[2] * x[1]) - u[1] * (w[0] * x[2] - w[2] * x[0]) + u[2] * (w[0] * x[1] - w[1] * x[0]);
+      if (det < 0) std::swap(t[2], t[3]);
+      out.tets.push_back({t, static_cast<int>(v)});
+    }
+  return out;
+}
+
 }  // namespace delpsc

@@ -83,6 +83,16 @@ const std::vector<std::string>& all_check_names();
 VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& mesh,
                          const VerifyOptions& options = {});
 
+// The restricted Delaunay complex Del S|D of the weighted points (weights are
+// ball radii) with respect to the PSC, as a stratified mesh: the edges whose
+// Voronoi facet meets each curve, the triangles whose Voronoi edge meets each
+// patch, the tetrahedra whose Voronoi vertex lies in each volume, and a corner
+// cell at every point within tolerance of a corner. A reference for tests and
+// for judging samples; it is not the mesher. Throws InputError when
+// points and weights differ in length.
+StratifiedMesh restricted_delaunay_complex(const Psc& psc, const std::vector<Point3>& points,
+                                           const std::vector<double>& weights, const VerifyOptions& options = {});
+
 // The full report as JSON (every finding listed, figures, notes, details).
 nlohmann::json report_to_json(const VerifyReport& report);
 
