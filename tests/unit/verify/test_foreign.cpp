@@ -1,2 +1,143 @@
+// Foreign meshes (as CGAL Mesh_3 or TetGen write them: Medit, no weights,
+// labels that are not ours, maybe no edges or corners): cells are assigned
+// to elements by geometry, tbp is not applicable, and the report says so.
+// Also `delpsc verify` end to end on such a file.
 #include <gtest/gtest.h>
-TEST(Foreign, Placeholder) {}
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fixtures.h"
+#include "psc/mesh_io.h"
+#include "psc/psc_json.h"
+#include "verify/verify.h"
+
+namespace delpsc {
+namespace {
+
+std::string dump(const CheckResult& c) {
+  std::string s;
+  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
+  return s;
+}
+
+// The cube's mesh as TetGen would give it: no corners, no edges, every
+// triangle and tetrahedron labelled 0 (or 1-based markers of its own).
+StratifiedMesh foreign_cube(const testing::Case& c) {
+  StratifiedMesh m = c.mesh;
+  m.corners.clear();
+  m.edges.clear();
+  for (auto& t : m.triangles) t.patch = 0;
+  for (auto& t : m.tets) t.volume = 0;
+  m.weights.clear();
+  m.point_dimension.assign(m.points.size(), -1);
+  m.has_weights = false;
+  m.labels_trusted = false;
+  return m;
+}
+
+TEST(Foreign, CellsAreAssignedByGeometryAndTbpIsNotApplicable) {
+  const auto c = testing::make_cube(3);
+  const auto r = verify_mesh(c.psc, foreign_cube(c));
+  EXPECT_TRUE(r.labels_assigned_by_geometry);
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes[0].find("by geometry"), std::string::npos);
+  for (const auto& chk : r.checks) {
+    if (chk.name == "tbp") EXPECT_EQ(chk.status, CheckStatus::NotApplicable);
+    else EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << dump(chk);
+  }
+  EXPECT_TRUE(r.passed());
+  EXPECT_NE(report_to_table(r).find("by geometry"), std::string::npos);
+}
+
+TEST(Foreign, MutatedForeignMeshStillFails) {
+  const auto c = testing::make_cube(3);
+  auto m = foreign_cube(c);
+  m.triangles.erase(m.triangles.begin() + 4);
+  const auto r = verify_mesh(c.psc, m);
+  EXPECT_FALSE(r.passed());
+  EXPECT_GT(r.find("boundary")->count("boundary-triangle-not-on-patch", "volume:0"), 0) << dump(*r.find("boundary"));
+}
+
+// A Medit file as TetGen writes it (1-based, its own markers).
+std::string medit_text(const StratifiedMesh& m) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "MeshVersionFormatted 1\nDimension 3\nVertices\n" << m.points.size() << "\n";
+  for (const auto& p : m.points) s << p[0] << " " << p[1] << " " << p[2] << " 0\n";
+  s << "Triangles\n" << m.triangles.size() << "\n";
+  for (const auto& t : m.triangles) s << t.v[0] + 1 << " " << t.v[1] + 1 << " " << t.v[2] + 1 << " 7\n";
+  s << "Tetrahedra\n" << m.tets.size() << "\n";
+  for (const auto& t : m.tets) s << t.v[0] + 1 << " " << t.v[1] + 1 << " " << t.v[2] + 1 << " " << t.v[3] + 1 << " 0\n";
+  s << "End\n";
+  return s.str();
+}
+
+struct TempDir {
+  std::filesystem::path path;
+  TempDir() {
+    path = std::filesystem::temp_directory_path() / ("delpsc-verify-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+};
+
+int run_command(const std::string& cmd, std::string* out) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (fgets(buf, sizeof buf, p)) *out += buf;
+  const int status = pclose(p);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Foreign, MeditFileIsReadAsForeign) {
+  const auto c = testing::make_cube(3);
+  TempDir dir;
+  const auto file = (dir.path / "tetgen.mesh").string();
+  std::ofstream(file) << medit_text(c.mesh);
+  const StratifiedMesh m = read_mesh(file);
+  EXPECT_FALSE(m.has_weights);
+  EXPECT_FALSE(m.labels_trusted);
+  const auto r = verify_mesh(c.psc, m);
+  EXPECT_TRUE(r.labels_assigned_by_geometry);
+  EXPECT_TRUE(r.passed()) << report_to_table(r);
+}
+
+TEST(Foreign, CommandLine) {
+  const auto c = testing::make_cube(3);
+  TempDir dir;
+  const auto psc = (dir.path / "cube.psc.json").string();
+  const auto good = (dir.path / "good.mesh").string();
+  const auto bad = (dir.path / "bad.mesh").string();
+  const auto json = (dir.path / "report.json").string();
+  write_psc_json(c.psc, psc);
+  std::ofstream(good) << medit_text(c.mesh);
+  auto broken = c.mesh;
+  broken.tets.push_back(broken.tets[0]);
+  std::ofstream(bad) << medit_text(broken);
+  const std::string bin = DELPSC_BINARY;
+
+  std::string out;
+  EXPECT_EQ(run_command(bin + " verify " + psc + " " + good + " --json " + json, &out), 0) << out;
+  EXPECT_NE(out.find("by geometry"), std::string::npos) << out;
+  EXPECT_NE(out.find("n/a"), std::string::npos) << out;
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_TRUE(j["passed"].get<bool>());
+  EXPECT_TRUE(j["labels_assigned_by_geometry"].get<bool>());
+
+  out.clear();
+  EXPECT_EQ(run_command(bin + " verify " + psc + " " + bad + " --checks manifold", &out), 1) << out;
+  EXPECT_NE(out.find("duplicate-tet"), std::string::npos) << out;
+
+  out.clear();
+  EXPECT_EQ(run_command(bin + " verify " + psc + " " + good + " --checks nonsense", &out), 2) << out;
+  out.clear();
+  EXPECT_EQ(run_command(bin + " verify " + psc + " " + (dir.path / "missing.mesh").string(), &out), 2) << out;
+}
+
+}  // namespace
+}  // namespace delpsc

@@ -1,2 +1,150 @@
+// The tbp check on restricted Delaunay complexes of samples: a dense sample
+// of a smooth blob (passes, and every other check agrees), a sample of only
+// the top of a flat ellipsoid (a Voronoi edge crosses the patch twice), a
+// dense and a sparse sample of a helix (a Voronoi cell meets it in two arcs).
 #include <gtest/gtest.h>
-TEST(Tbp, Placeholder) {}
+
+#include <cmath>
+
+#include "fixtures.h"
+#include "verify/verify.h"
+
+namespace delpsc {
+namespace {
+
+std::string dump(const CheckResult& c) {
+  std::string s;
+  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
+  for (const auto& [k, v] : c.figures) s += k + "=" + std::to_string(v) + " ";
+  return s;
+}
+
+testing::Case blob_case() {
+  testing::Case c;
+  c.psc = testing::make_blob(
+      3, [](double x, double y, double z) { return 1.0 + 0.08 * std::sin(1.3 * x + 0.4) * std::cos(1.1 * y + 0.2) + 0.03 * z; },
+      {1.0, 0.9, 0.8});
+  const int n = testing::icosphere_vertices(2);
+  std::vector<Point3> pts(c.psc.vertices.begin(), c.psc.vertices.begin() + n);
+  c.mesh = restricted_delaunay_complex(c.psc, pts, std::vector<double>(pts.size(), 0.0));
+  return c;
+}
+
+TEST(Tbp, DenseBlobSamplePassesEveryCheck) {
+  const auto c = blob_case();
+  EXPECT_GT(c.mesh.triangles.size(), 100u);
+  EXPECT_GT(c.mesh.tets.size(), 50u);
+  VerifyOptions o;
+  o.max_findings = 200;
+  const auto r = verify_mesh(c.psc, c.mesh, o);
+  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+  const CheckResult* tbp = r.find("tbp");
+  ASSERT_NE(tbp, nullptr);
+  EXPECT_EQ(tbp->status, CheckStatus::Pass);
+  EXPECT_EQ(tbp->figure("restricted_delaunay_mismatches"), 0.0);
+}
+
+TEST(Tbp, MeshThatIsNotTheRestrictedComplexFails) {
+  auto c = blob_case();
+  c.mesh.triangles.pop_back();
+  VerifyOptions o;
+  o.checks = {"tbp"};
+  const auto r = verify_mesh(c.psc, c.mesh, o);
+  EXPECT_EQ(r.checks.at(0).count("restricted-triangle-missing", "patch:0"), 1) << dump(r.checks.at(0));
+  EXPECT_EQ(r.checks.at(0).total_findings, 1);
+}
+
+TEST(Tbp, VoronoiEdgeCrossingAPatchTwiceFails) {
+  testing::Case c;
+  c.psc = testing::make_blob(3, [](double, double, double) { return 1.0; }, {1.0, 1.0, 0.25});
+  std::vector<Point3> top;
+  for (int i = 0; i < testing::icosphere_vertices(2); ++i)
+    if (c.psc.vertices[i][2] > 0.02) top.push_back(c.psc.vertices[i]);
+  c.mesh = restricted_delaunay_complex(c.psc, top, std::vector<double>(top.size(), 0.0));
+  VerifyOptions o;
+  o.checks = {"tbp"};
+  const auto r = verify_mesh(c.psc, c.mesh, o);
+  const auto& t = r.checks.at(0);
+  EXPECT_EQ(t.status, CheckStatus::Fail);
+  EXPECT_GT(t.count("edge-meets-patch-more-than-once", "patch:0"), 0) << dump(t);
+  EXPECT_GT(t.figure("violations_k1_j2"), 0.0);
+  // Its own restricted complex, so that part agrees.
+  EXPECT_EQ(t.figure("restricted_delaunay_mismatches"), 0.0);
+}
+
+// A helix from corner:0 to corner:1 (its radius varies, so the sample has
+// no screw symmetry, whose cospherical points would make the diagram
+// degenerate), sampled every `step` polyline vertices with balls of radius
+// `ratio` times the distance to the next sample.
+testing::Case helix_case(int step, double ratio) {
+  testing::Case c;
+  Psc& psc = c.psc;
+  const int n = 400;
+  Curve curve;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 4 * M_PI * i / n;
+    const double r = 1 + 0.1 * std::sin(0.7 * t);
+    psc.vertices.push_back({r * std::cos(t), r * std::sin(t), 0.15 * t});
+    curve.vertices.push_back(i);
+  }
+  psc.corners = {0, n};
+  psc.curves.push_back(curve);
+  std::vector<int> ids;
+  for (int i = 0; i <= n; i += step) ids.push_back(i);
+  if (n % step) ids.push_back(n);
+  std::vector<Point3> pts;
+  std::vector<double> weights;
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const auto& p = psc.vertices[ids[k]];
+    const auto& q = psc.vertices[ids[k + 1 < ids.size() ? k + 1 : k - 1]];
+    pts.push_back(p);
+    weights.push_back(ratio * std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+  }
+  c.mesh = restricted_delaunay_complex(psc, pts, weights);
+  return c;
+}
+
+TEST(Tbp, DenseWeightedHelixPasses) {
+  const auto c = helix_case(4, 0.6);
+  EXPECT_EQ(c.mesh.edges.size(), 100u) << dump(*verify_mesh(c.psc, c.mesh).find("tbp"));
+  EXPECT_EQ(c.mesh.corners.size(), 2u);
+  const auto r = verify_mesh(c.psc, c.mesh);
+  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+}
+
+TEST(Tbp, CellMeetingTheHelixTwiceFails) {
+  // The two corners, a point on the axis (its cell takes the helix around
+  // t = pi and t = 3 pi, while the corners' cells take it around t = 2 pi),
+  // and a far point so the points span space.
+  auto c = helix_case(4, 0.6);
+  const std::vector<Point3> pts = {c.psc.vertices[0], c.psc.vertices[400], {0, 0, 0.6}, {0, 5, 0.3}};
+  c.mesh = restricted_delaunay_complex(c.psc, pts, {0, 0, 0, 0});
+  VerifyOptions o;
+  o.checks = {"tbp"};
+  const auto r = verify_mesh(c.psc, c.mesh, o);
+  const auto& t = r.checks.at(0);
+  EXPECT_EQ(t.status, CheckStatus::Fail) << dump(t);
+  // The axis point's cell, and the corners' cells, which the helix leaves and re-enters.
+  ASSERT_EQ(t.count("cell-meets-curve-in-several-arcs", "curve:0"), 3) << dump(t);
+  std::vector<int> cells;
+  for (const auto& f : t.findings)
+    if (f.kind == "cell-meets-curve-in-several-arcs") cells.push_back(f.simplex.at(0));
+  EXPECT_EQ(cells, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(t.figure("violations_k3_j1"), 3.0);
+  EXPECT_EQ(t.count("facet-meets-curve-more-than-once", "curve:0"), 2) << dump(t);
+}
+
+TEST(Tbp, NotApplicableWithoutWeights) {
+  auto c = blob_case();
+  c.mesh.has_weights = false;
+  VerifyOptions o;
+  o.checks = {"tbp"};
+  const auto r = verify_mesh(c.psc, c.mesh, o);
+  EXPECT_EQ(r.checks.at(0).status, CheckStatus::NotApplicable);
+  EXPECT_TRUE(r.passed());
+  ASSERT_FALSE(r.checks.at(0).notes.empty());
+  EXPECT_NE(r.checks.at(0).notes[0].find("no weights"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace delpsc

@@ -1,0 +1,73 @@
+// `delpsc verify IN.psc.json MESH(.vtu|.mesh) [--checks LIST] [--json OUT.json]`:
+// the independent checkers (verify/verify.h). A table on stdout, the full
+// report as JSON; exit 0 when every requested check passes, 1 when one fails.
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/commands.h"
+#include "psc/atomic_file.h"
+#include "psc/errors.h"
+#include "psc/import_surface.h"
+#include "psc/mesh_io.h"
+#include "verify/verify.h"
+
+namespace delpsc::cli {
+namespace {
+
+struct VerifyArgs {
+  std::string psc;
+  std::string mesh;
+  std::string checks;  // comma-separated; empty = all
+  std::string json;
+  VerifyOptions options;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+int run_verify(VerifyArgs args) {
+  args.options.checks = split_list(args.checks);
+  const Psc psc = load_psc(args.psc);
+  const StratifiedMesh mesh = read_mesh(args.mesh);
+  const VerifyReport report = verify_mesh(psc, mesh, args.options);
+  std::cout << args.mesh << " against " << args.psc << "\n" << report_to_table(report);
+  if (!args.json.empty()) {
+    nlohmann::json j = report_to_json(report);
+    j["psc"] = args.psc;
+    j["mesh"] = args.mesh;
+    write_text_atomically(args.json, j.dump(2) + "\n");
+    std::cout << "wrote " << args.json << "\n";
+  }
+  return report.passed() ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
+void add_verify_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* sub = app.add_subcommand("verify", "Check a stratified mesh against its PSC: vertices, manifold, boundary, "
+                                               "topology, tbp, quality (independent of the mesher)");
+  sub->add_option("psc", args->psc, "the input PSC (.psc.json, or a surface to import)")->required();
+  sub->add_option("mesh", args->mesh, "the mesh (.vtu, .mesh; a foreign .mesh is assigned by geometry)")->required();
+  sub->add_option("--checks", args->checks, "comma-separated subset of vertices,manifold,boundary,topology,tbp,quality");
+  sub->add_option("--json", args->json, "write the full report as JSON here");
+  sub->add_option("--tolerance", args->options.tolerance_rel,
+                  "a vertex lies on an element within this fraction of the bounding-box diagonal")
+      ->capture_default_str();
+  sub->add_option("--max-findings", args->options.max_findings, "findings listed per check")->capture_default_str();
+  sub->add_option("--max-radius-edge", args->options.quality.max_radius_edge, "quality: fail above (0 = off)");
+  sub->add_option("--min-dihedral", args->options.quality.min_dihedral_deg, "quality: fail below, degrees (0 = off)");
+  sub->add_option("--min-angle", args->options.quality.min_triangle_angle_deg, "quality: fail below, degrees (0 = off)");
+  sub->add_option("--max-hausdorff", args->options.quality.max_hausdorff_rel,
+                  "quality: fail above, fraction of the diagonal (0 = off)");
+  sub->callback([&action, args] { action = [args] { return run_verify(*args); }; });
+}
+
+}  // namespace delpsc::cli
