@@ -20,5 +20,6 @@ void add_report_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
 void add_verify_command(CLI::App& app, Action& action);
+void add_mesh_command(CLI::App& app, Action& action);
 
 }  // namespace delpsc::cli

@@ -1,0 +1,91 @@
+// `delpsc mesh IN -o OUT(.vtu|.mesh) [--lambda L | --lambda-rel R] [--rho RHO]
+//  [--surface-only] [--max-vertices N] [--time-limit S] [--report OUT.json] [--quiet]`
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "mesher/delpsc_mesher.h"
+#include "psc/atomic_file.h"
+#include "psc/errors.h"
+#include "psc/import_surface.h"
+#include "psc/mesh_io.h"
+
+namespace delpsc::cli {
+namespace {
+
+struct MeshArgs {
+  std::string input, output, report;
+  double lambda = 0;
+  bool quiet = false;
+  MeshParameters params;
+  ImportOptions import;
+};
+
+int run_mesh(MeshArgs& args) {
+  mesh_format_from_path(args.output);  // a bad extension fails before meshing
+  const Psc psc = load_psc(args.input, args.import);
+  MeshParameters params = args.params;
+  if (args.lambda > 0) params.lambda = args.lambda;
+  bool progress_shown = false;
+  if (!args.quiet)
+    params.progress = [&progress_shown](const MeshProgress& p) {
+      if (p.seconds < 1.0) return;
+      std::fprintf(stderr, "\rdelpsc mesh: %-8s %9ld vertices  %6.1f s  %8.0f vertices/s", p.phase.c_str(),
+                   p.vertices, p.seconds, p.seconds > 0 ? p.vertices / p.seconds : 0.0);
+      progress_shown = true;
+    };
+  const MeshResult result = mesh_psc(psc, params);
+  if (progress_shown) std::fprintf(stderr, "\n");
+  write_mesh(result.mesh, args.output);
+  const nlohmann::json report = mesh_report_json(psc, params, result);
+  if (!args.report.empty()) write_text_atomically(args.report, report.dump(2) + "\n");
+  if (!args.quiet) {
+    const auto& c = report["counts"];
+    std::cout << args.input << ": " << c["points"] << " points (" << c["weighted_points"] << " weighted), "
+              << c["edges"] << " curve edges, " << c["triangles"] << " triangles, " << c["tetrahedra"]
+              << " tetrahedra; lambda " << result.stats.lambda << ", " << report["seconds"]["total"]
+              << " s\n  wrote " << args.output << (args.report.empty() ? "" : " and " + args.report) << "\n";
+  }
+  if (result.status != MeshStatus::Ok) {
+    std::cerr << "delpsc mesh: budget exhausted: " << result.message << " (the mesh reached so far was written)\n";
+    return kExitCheckFailed;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_mesh_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<MeshArgs>();
+  CLI::App* sub = app.add_subcommand("mesh", "Mesh a PSC with DelPSC: every curve, patch and volume gets its "
+                                             "restricted Delaunay complex");
+  sub->add_option("input", args->input, "the PSC (.psc.json) or a surface to import (.off, .obj, .stl, .ply)")
+      ->required();
+  sub->add_option("-o,--output", args->output, "output mesh (.vtu with weights, or Medit .mesh)")->required();
+  auto* lam = sub->add_option("--lambda", args->lambda, "size bound lambda, in the input's units")
+                  ->check(CLI::PositiveNumber);
+  sub->add_option("--lambda-rel", args->params.lambda_rel, "size bound as a fraction of the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->excludes(lam);
+  sub->add_option("--rho", args->params.rho, "radius-edge bound rho0 for tetrahedra (> 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0 + 1e-9, 1e9));
+  sub->add_flag("--surface-only", args->params.surface_only, "stop after the surface (no tetrahedra)");
+  sub->add_option("--max-vertices", args->params.max_vertices, "vertex budget")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--time-limit", args->params.time_limit_s, "time budget in seconds")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--angle", args->import.angle_deg, "feature angle when importing a surface (degrees)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--report", args->report, "write the JSON run report here");
+  sub->add_flag("--quiet", args->quiet, "no progress line and no summary");
+  sub->callback([&action, args] { action = [args] { return run_mesh(*args); }; });
+}
+
+}  // namespace delpsc::cli
