@@ -1,3 +1,7 @@
 delpsc_add_gtest(test_mesher LABELS unit
   SOURCES test_mesher.cpp test_disk_condition.cpp mesh_checks.cpp
   LIBS delpsc_mesher)
+delpsc_add_gtest(test_mesh_cli LABELS unit
+  SOURCES test_mesh_cli.cpp
+  LIBS delpsc_psc)
+add_dependencies(test_mesh_cli delpsc)
