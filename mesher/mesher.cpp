@@ -10,6 +10,7 @@
 #include <map>
 #include <queue>
 #include <set>
+#include <unordered_map>
 
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
@@ -151,7 +152,8 @@ class Mesher {
     return l.ortho;
   }
   Hits restrict_facet(const Facet& f) const;
-  void store_facet(const Facet& f, std::map<Key, Hits>* old, std::set<Key>* done);
+  using OldFacets = std::vector<std::pair<Key, Hits>>;
+  void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
   void mark_dirty(int v) {
     if (v < 0 || records_[v].dim < 0) return;
     if (!in_dirty_[v]) in_dirty_[v] = true, dirty_.push(v);
@@ -188,8 +190,24 @@ class Mesher {
   std::unique_ptr<Protection> protection_;
   RT rt_;
   std::vector<VertexRecord> records_;
-  std::map<Key, Hits> restricted_;
-  std::map<Key, CH> restricted_cell_;  // a cell holding the facet (locate hint)
+  // Restricted facets by vertex ids, with a cell holding the facet (a locate
+  // hint). Hashed: nothing iterates it in an order that reaches the output
+  // (output() sorts what it collects).
+  struct Entry {
+    Hits hits;
+    CH cell;
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const {
+      uint64_t h = 1469598103934665603ull;
+      for (int x : k) h = (h ^ static_cast<uint32_t>(x)) * 1099511628211ull;
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Key, Entry, KeyHash> restricted_;
+  bool surface_changed_ = false;
+  std::vector<CH> star_;
+  std::vector<Key> done_;
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
   std::vector<char> in_dirty_;
   // Max-size first; ties by key (deterministic).
@@ -267,32 +285,39 @@ Hits Mesher::restrict_facet(const Facet& f) const {
 
 // Recomputes one facet; compares with its old status (when known) to mark
 // the umbrellas that changed.
-void Mesher::store_facet(const Facet& f, std::map<Key, Hits>* old, std::set<Key>* done) {
+void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done) {
   if (!finite_facet(f)) return;
   const Key k = key_of(f);
-  if (done && !done->insert(k).second) return;
+  if (done) {
+    if (std::find(done->begin(), done->end(), k) != done->end()) return;
+    done->push_back(k);
+  }
   Hits h = restrict_facet(f);
   Hits before;
-  bool had = false;
   if (old) {
-    auto it = old->find(k);
-    if (it != old->end()) before = std::move(it->second), had = true, old->erase(it);
+    for (auto& o : *old)
+      if (o.first == k && !o.second.empty()) {
+        before = std::move(o.second);
+        o.first = Key{-1, -1, -1};  // consumed
+        break;
+      }
   }
-  if (!same_patches(h, before) || !old) {
+  if (!old || !same_patches(h, before)) {
     for (int v : k) mark_dirty(v);
+    if (old) surface_changed_ = true;
   }
-  (void)had;
   if (h.empty()) return;
   for (const Hit& x : h)
     if (x.size > lambda_) size_queue_.push({x.size, k});
-  restricted_[k] = std::move(h);
-  restricted_cell_[k] = f.first;
+  Entry& e = restricted_[k];
+  e.hits = std::move(h);
+  e.cell = f.first;
 }
 
 VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
                           const Facet& boundary, bool* surface_changed) {
   // Facets of the conflict cells vanish or change: take them out.
-  std::map<Key, Hits> old;
+  OldFacets old;
   for (CH c : cells)
     for (int i = 0; i < 4; ++i) {
       const Facet f(c, i);
@@ -300,9 +325,8 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
       const Key k = key_of(f);
       auto it = restricted_.find(k);
       if (it != restricted_.end()) {
-        old.emplace(k, std::move(it->second));
+        old.emplace_back(k, std::move(it->second.hits));
         restricted_.erase(it);
-        restricted_cell_.erase(k);
       }
     }
   const int id = add_record(rec);
@@ -312,16 +336,19 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
                             boundary.second);
   v->info().id = id;
   records_[id].vh = v;
-  std::vector<CH> star;
-  rt_.incident_cells(v, std::back_inserter(star));
-  std::set<Key> done;
-  const size_t before = restricted_.size();
-  for (CH c : star)
-    for (int i = 0; i < 4; ++i) store_facet(Facet(c, i), &old, &done);
+  star_.clear();
+  rt_.incident_cells(v, std::back_inserter(star_));
+  done_.clear();
+  surface_changed_ = false;
+  for (CH c : star_)
+    for (int i = 0; i < 4; ++i) store_facet(Facet(c, i), &old, &done_);
   // Whatever is left in `old` was restricted and is gone.
   for (const auto& [k, h] : old)
-    for (int u : k) mark_dirty(u);
-  if (surface_changed && (!old.empty() || restricted_.size() != before)) *surface_changed = true;
+    if (k[0] >= 0) {
+      surface_changed_ = true;
+      for (int u : k) mark_dirty(u);
+    }
+  if (surface_changed && surface_changed_) *surface_changed = true;
   mark_dirty(id);
   return v;
 }
@@ -343,7 +370,6 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   rt_.clear();
   records_.clear();
   restricted_.clear();
-  restricted_cell_.clear();
   dirty_ = {};
   in_dirty_.clear();
   dc_attempts_.clear();
@@ -481,7 +507,7 @@ std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key,
     int n = 0;
     for (int u : k)
       if (u != v) link[n++] = u;
-    for (const Hit& h : it->second) {
+    for (const Hit& h : it->second.hits) {
       umb.push_back(UmbrellaTriangle{link, h.patch});
       if (hits) hits->push_back({k, &h});
     }
@@ -570,7 +596,7 @@ bool Mesher::mesh2() {
       }
       if (!best) continue;
       const Hit h = *best;
-      const Outcome o = try_insert_surface_point(h, restricted_cell_[best_key], true);
+      const Outcome o = try_insert_surface_point(h, restricted_[best_key].cell, true);
       if (o == Outcome::Failed) return false;
       continue;
     }
@@ -580,11 +606,11 @@ bool Mesher::mesh2() {
       auto it = restricted_.find(item.second);
       if (it == restricted_.end()) continue;
       const Hit* h = nullptr;
-      for (const Hit& x : it->second)
+      for (const Hit& x : it->second.hits)
         if (x.size == item.first) h = &x;
       if (!h) continue;
       const Hit copy = *h;
-      const Outcome o = try_insert_surface_point(copy, restricted_cell_[item.second], false);
+      const Outcome o = try_insert_surface_point(copy, restricted_[item.second].cell, false);
       if (o == Outcome::Failed) return false;
       continue;
     }
@@ -678,7 +704,7 @@ bool Mesher::mesh3(bool* surface_changed) {
       if (!finite_facet(bfacets[i])) continue;
       auto it = restricted_.find(key_of(bfacets[i]));
       if (it == restricted_.end()) continue;
-      for (const Hit& h : it->second)
+      for (const Hit& h : it->second.hits)
         if (distance(h.x, x) < h.size) encroach = true;
     }
     for (CH k : cells)
@@ -728,7 +754,8 @@ void Mesher::output() {
       const int a = of_ball[seqs[c][i]], b = of_ball[seqs[c][i + 1]];
       if (a >= 0 && b >= 0 && a != b) m.edges.push_back({{a, b}, static_cast<int>(c)});
     }
-  for (const auto& [k, hits] : restricted_) {
+  for (const auto& [k, entry] : restricted_) {
+    const Hits& hits = entry.hits;
     std::array<int, 3> v{index[k[0]], index[k[1]], index[k[2]]};
     if (v[0] < 0 || v[1] < 0 || v[2] < 0) continue;
     for (const Hit& h : hits) {

@@ -5,3 +5,9 @@ delpsc_add_gtest(test_mesh_cli LABELS unit
   SOURCES test_mesh_cli.cpp
   LIBS delpsc_psc)
 add_dependencies(test_mesh_cli delpsc)
+delpsc_add_gtest(test_mesher_inputs LABELS unit
+  SOURCES test_mesher_inputs.cpp mesh_checks.cpp
+  LIBS delpsc_mesher)
+delpsc_add_gtest(test_mesher_slow LABELS slow
+  SOURCES test_mesher_slow.cpp mesh_checks.cpp
+  LIBS delpsc_mesher)

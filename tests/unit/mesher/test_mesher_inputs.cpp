@@ -1,0 +1,73 @@
+// DelPSC on the harder inputs: non-manifold complexes, a patch without
+// boundary, small angles. T1/T2 asserted with mesh_checks.h.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "fixtures.h"
+#include "mesh_checks.h"
+#include "mesher/delpsc_mesher.h"
+#include "psc/import_surface.h"
+#include "psc/validate.h"
+
+using namespace delpsc;
+using namespace delpsc::testing;
+
+namespace {
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size() && i < 10; ++i) s += v[i] + "\n";
+  if (v.size() > 10) s += "... " + std::to_string(v.size()) + " in all\n";
+  return s;
+}
+
+MeshResult run(const Psc& psc, double lambda_rel, bool surface_only) {
+  const ValidationResult vr = validate(psc);
+  EXPECT_TRUE(vr.ok()) << psc.name << ": " << (vr.violations.empty() ? "" : vr.violations[0].message);
+  MeshParameters p;
+  p.lambda_rel = lambda_rel;
+  p.surface_only = surface_only;
+  p.max_vertices = 400000;
+  p.time_limit_s = 120;
+  return mesh_psc(psc, p);
+}
+
+void expect_t1_t2(const Psc& psc, const MeshResult& r) {
+  EXPECT_EQ(r.status, MeshStatus::Ok) << r.message;
+  EXPECT_EQ(join(check_curves(psc, r.mesh)), "") << psc.name;
+  EXPECT_EQ(join(check_patches(psc, r.mesh)), "") << psc.name;
+  if (!r.mesh.tets.empty()) {
+    EXPECT_EQ(join(check_volumes(psc, r.mesh)), "") << psc.name;
+  }
+}
+
+}  // namespace
+
+TEST(MesherInputs, TwoVolumesShareAPatch) {
+  const Psc psc = two_cubes();
+  const MeshResult r = run(psc, 0.08, false);
+  expect_t1_t2(psc, r);
+  for (int v = 0; v < 2; ++v)
+    EXPECT_TRUE(std::any_of(r.mesh.tets.begin(), r.mesh.tets.end(), [v](const auto& t) { return t.volume == v; }));
+  for (size_t p = 0; p < psc.patches.size(); ++p) EXPECT_EQ(patch_euler(r.mesh, static_cast<int>(p)), 1) << p;
+}
+
+TEST(MesherInputs, ThreePatchesOnOneCurve) {
+  const Psc psc = book();
+  const MeshResult r = run(psc, 0.06, true);
+  expect_t1_t2(psc, r);
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(patch_euler(r.mesh, p), 1) << p;
+}
+
+TEST(MesherInputs, SphereWithoutBoundary) {
+  const std::string path = std::string(DELPSC_CGAL_DATA) + "/sphere.off";
+  if (!std::ifstream(path)) GTEST_SKIP() << "run scripts/setup.sh for " << path;
+  const Psc psc = load_psc(path);
+  ASSERT_EQ(psc.curves.size(), 0u);
+  const MeshResult r = run(psc, 0.05, false);
+  expect_t1_t2(psc, r);
+  EXPECT_EQ(patch_euler(r.mesh, 0), 2);
+  EXPECT_FALSE(r.mesh.tets.empty());
+}
+
