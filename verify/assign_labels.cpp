@@ -18,14 +18,17 @@ Point3 mean(const std::vector<Point3>& pts) {
   return c;
 }
 
-// The curve all the sample points lie on (within tol), else -1.
-int curve_of(const InputGeometry& g, int ncurves, const std::vector<Point3>& samples, double tol) {
+// The curve both ends of an edge lie on (within tol), else -1. The chord of
+// a curved feature leaves the curve, so the midpoint only breaks ties (both
+// ends at corners shared by several curves).
+int curve_of(const InputGeometry& g, int ncurves, const Point3& a, const Point3& b, double tol) {
   int best = -1;
-  double best_d = tol;
+  double best_mid = 0;
+  const Point3 mid{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
   for (int c = 0; c < ncurves; ++c) {
-    double d = 0;
-    for (const auto& s : samples) d = std::max(d, g.curve_distance(c, s));
-    if (d <= best_d) best = c, best_d = d;
+    if (std::max(g.curve_distance(c, a), g.curve_distance(c, b)) > tol) continue;
+    const double dm = g.curve_distance(c, mid);
+    if (best < 0 || dm < best_mid) best = c, best_mid = dm;
   }
   return best;
 }
@@ -68,8 +71,11 @@ StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& i
     for (const auto& e : cand) {
       const Point3& a = m.points[e[0]];
       const Point3& b = m.points[e[1]];
-      const int c = curve_of(g, ncurves, {a, b, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}}, tol);
-      if (c >= 0) m.edges.push_back({e, c});
+      const int c = curve_of(g, ncurves, a, b, tol);
+      // Both ends on a curve is not enough: the chord must run along it, not across.
+      if (c >= 0 && g.curve_distance(c, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}) <=
+                        tol + 0.125 * std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]))
+        m.edges.push_back({e, c});
     }
     notes.push_back("the mesh has no edges: " + std::to_string(m.edges.size()) +
                     " edges of its triangles and tetrahedra that lie on curves were taken as the curve meshes");
@@ -78,7 +84,7 @@ StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& i
     for (auto& e : m.edges) {
       const Point3& a = m.points[e.v[0]];
       const Point3& b = m.points[e.v[1]];
-      e.curve = curve_of(g, ncurves, {a, b, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}}, tol);
+      e.curve = curve_of(g, ncurves, a, b, tol);
       if (e.curve < 0) {
         // Keep it, on the nearest curve, so the vertices check names it.
         e.curve = g.nearest_curve(mean({a, b})).first;
@@ -88,16 +94,56 @@ StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& i
     if (unassigned > 0) notes.push_back(std::to_string(unassigned) + " edges lie on no curve; each was given to the nearest");
   }
   for (auto& t : m.triangles) t.patch = g.nearest_patch(mean({m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]]})).first;
+  // Tetrahedra: regions of tets joined through faces that are not mesh
+  // triangles; each region goes to the volume most of its centroids lie in
+  // (a boundary sliver's centroid may fall just outside a curved input).
   int outside = 0;
-  for (auto& t : m.tets) {
-    t.volume = g.volume_containing(mean({m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]], m.points[t.v[3]]}));
-    if (t.volume < 0) ++outside;
+  {
+    std::vector<std::array<int, 3>> walls;
+    for (const auto& t : m.triangles) walls.push_back(sorted_key(t.v));
+    std::sort(walls.begin(), walls.end());
+    std::vector<std::pair<std::array<int, 3>, int>> faces;
+    for (size_t i = 0; i < m.tets.size(); ++i) {
+      const auto& v = m.tets[i].v;
+      for (int j = 0; j < 4; ++j)
+        faces.push_back({sorted_key(std::array<int, 3>{v[(j + 1) % 4], v[(j + 2) % 4], v[(j + 3) % 4]}), static_cast<int>(i)});
+    }
+    const auto fg = group_keys(faces);
+    UnionFind uf(static_cast<int>(m.tets.size()));
+    for (size_t i = 0; i < fg.keys.size(); ++i)
+      if (fg.owners[i].size() == 2 && !std::binary_search(walls.begin(), walls.end(), fg.keys[i]))
+        uf.unite(fg.owners[i][0], fg.owners[i][1]);
+    // Per region, (volume + 1) -> votes; -1 (outside) counts too. A region
+    // votes with at most kVoters of its tetrahedra (in index order): enough
+    // to outvote slivers, and cheap on a million tetrahedra.
+    constexpr int kVoters = 31;
+    std::vector<std::vector<int>> tally(m.tets.size());
+    std::vector<int> voters(m.tets.size(), 0);
+    const int nv = static_cast<int>(psc.volumes.size());
+    for (size_t i = 0; i < m.tets.size(); ++i) {
+      const int root = uf.find(static_cast<int>(i));
+      if (voters[root] >= kVoters) continue;
+      ++voters[root];
+      const auto& v = m.tets[i].v;
+      const int vote = g.volume_containing(mean({m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]}));
+      if (vote < 0) ++outside;
+      auto& t = tally[root];
+      if (t.empty()) t.assign(nv + 1, 0);
+      t[vote + 1]++;
+    }
+    for (size_t i = 0; i < m.tets.size(); ++i) {
+      const auto& t = tally[uf.find(static_cast<int>(i))];
+      m.tets[i].volume = static_cast<int>(std::max_element(t.begin(), t.end()) - t.begin()) - 1;
+    }
   }
   notes.insert(notes.begin(), "the mesh's labels are foreign: every cell was assigned to an input element by geometry "
                               "(corners by position, edges to curves, triangles to the nearest patch, tetrahedra to the "
                               "volume containing their centroid)");
   if (corners_missing > 0) notes.push_back(std::to_string(corners_missing) + " corners have no mesh vertex at their position");
-  if (outside > 0) notes.push_back(std::to_string(outside) + " tetrahedra have their centroid in no volume");
+  if (outside > 0)
+    notes.push_back(std::to_string(outside) + " of the tetrahedra polled have their centroid in no volume; every "
+                    "tetrahedron took the majority volume of its region (tetrahedra joined through faces that are no "
+                    "mesh triangle)");
   return m;
 }
 

@@ -81,9 +81,20 @@ CheckResult check_vertices(const VerifyContext& ctx) {
                       " diagonals off the patch");
   }
 
+  // Vertices of the volume's boundary patches are judged against those
+  // patches above; the others must lie inside (ray parity).
+  std::vector<std::vector<char>> on_boundary(ctx.psc.volumes.size());
+  for (size_t vol = 0; vol < ctx.psc.volumes.size(); ++vol) {
+    on_boundary[vol].assign(m.points.size(), 0);
+    for (int p : ctx.inc.volume_patches[vol])
+      for (int t : ctx.patch_triangles[p])
+        for (int v : m.triangles[t].v)
+          if (ctx.geometry.patch_distance(p, m.points[v]) <= ctx.tol) on_boundary[vol][v] = 1;
+  }
   for (const auto& [v, vol] : vertex_element_pairs(ctx.volume_tets, [&](int t) {
          return std::vector<int>(m.tets[t].v.begin(), m.tets[t].v.end());
        })) {
+    if (on_boundary[vol][v]) continue;
     if (!ctx.geometry.in_volume(vol, m.points[v], ctx.tol)) {
       ++outside_volume;
       add_finding(r, ctx, "vertex-outside-volume", volume_name(vol), {v},

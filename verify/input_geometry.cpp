@@ -62,6 +62,10 @@ Point3 TriangleSetDistance::closest(const Point3& p) const {
   return pl(impl_->t.tree.closest_point(cg(p)));
 }
 
+// Three fixed, generic (irrational-looking) directions: a ray through a
+// triangle edge in one of them is unlikely to do so in the others.
+static const V3 kDirs[3] = {V3(0.5773, 0.5812, 0.5731), V3(-0.3127, 0.8711, -0.3789), V3(0.7071, -0.1237, -0.6963)};
+
 struct InputGeometry::Impl {
   const Psc* psc = nullptr;
   std::vector<std::unique_ptr<TriangleTree>> patch_trees;
@@ -157,6 +161,12 @@ struct InputGeometry::Impl {
       if (i == 0 || ts[i] - ts[i - 1] > eps) ++count;
     return count % 2 == 1;
   }
+  // Majority of the three rays; the third is cast only when the first two disagree.
+  bool vote(int v, const Point3& p, double eps) const {
+    const bool a = parity_inside(v, p, kDirs[0], eps);
+    const bool b = parity_inside(v, p, kDirs[1], eps);
+    return a == b ? a : parity_inside(v, p, kDirs[2], eps);
+  }
 };
 
 InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
@@ -219,26 +229,22 @@ std::pair<int, double> InputGeometry::nearest_curve(const Point3& p) const {
   return best;
 }
 
-// Three fixed, generic (irrational-looking) directions: a ray through a
-// triangle edge in one of them is unlikely to do so in the others.
-static const V3 kDirs[3] = {V3(0.5773, 0.5812, 0.5731), V3(-0.3127, 0.8711, -0.3789), V3(0.7071, -0.1237, -0.6963)};
-
 bool InputGeometry::in_volume(int volume, const Point3& p, double tol) const {
-  for (size_t pi = 0; pi < impl_->psc->patches.size(); ++pi) {
-    const auto& vols = impl_->psc->patches[pi].volumes;
-    if ((vols[0] == volume || vols[1] == volume) && patch_distance(static_cast<int>(pi), p) <= tol) return true;
+  if (!impl_->all.tris.empty()) {
+    // Within tol of the input at all? Then of which patch: only those bound the volume.
+    const auto [patch, d] = nearest_patch(p);
+    if (d <= tol)
+      for (size_t pi = 0; pi < impl_->psc->patches.size(); ++pi) {
+        const auto& vols = impl_->psc->patches[pi].volumes;
+        if ((vols[0] == volume || vols[1] == volume) && patch_distance(static_cast<int>(pi), p) <= tol) return true;
+      }
   }
-  int votes = 0;
-  for (const V3& d : kDirs) votes += impl_->parity_inside(volume, p, d, 1e-12 * diagonal_) ? 1 : 0;
-  return votes >= 2;
+  return impl_->vote(volume, p, 1e-12 * diagonal_);
 }
 
 int InputGeometry::volume_containing(const Point3& p) const {
-  for (size_t v = 0; v < impl_->psc->volumes.size(); ++v) {
-    int votes = 0;
-    for (const V3& d : kDirs) votes += impl_->parity_inside(static_cast<int>(v), p, d, 1e-12 * diagonal_) ? 1 : 0;
-    if (votes >= 2) return static_cast<int>(v);
-  }
+  for (size_t v = 0; v < impl_->psc->volumes.size(); ++v)
+    if (impl_->vote(static_cast<int>(v), p, 1e-12 * diagonal_)) return static_cast<int>(v);
   return -1;
 }
 

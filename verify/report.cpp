@@ -12,12 +12,14 @@ nlohmann::json report_to_json(const VerifyReport& report) {
   j["passed"] = report.passed();
   j["labels_assigned_by_geometry"] = report.labels_assigned_by_geometry;
   j["notes"] = report.notes;
+  j["setup_seconds"] = report.setup_seconds;
   j["checks"] = nlohmann::json::array();
   for (const auto& c : report.checks) {
     nlohmann::json cj;
     cj["name"] = c.name;
     cj["status"] = check_status_name(c.status);
     cj["total_findings"] = c.total_findings;
+    cj["seconds"] = c.seconds;
     cj["findings"] = nlohmann::json::array();
     for (const auto& f : c.findings)
       cj["findings"].push_back({{"kind", f.kind}, {"element", f.element}, {"simplex", f.simplex}, {"message", f.message}});
@@ -36,10 +38,11 @@ nlohmann::json report_to_json(const VerifyReport& report) {
 std::string report_to_table(const VerifyReport& report, int findings_per_check) {
   std::ostringstream s;
   for (const auto& n : report.notes) s << "note: " << n << "\n";
-  s << std::left << std::setw(10) << "check" << std::setw(7) << "status" << std::setw(10) << "findings" << "figures\n";
+  s << std::left << std::setw(10) << "check" << std::setw(7) << "status" << std::setw(10) << "findings" << std::setw(9)
+    << "seconds" << "figures\n";
   for (const auto& c : report.checks) {
     s << std::left << std::setw(10) << c.name << std::setw(7) << check_status_name(c.status) << std::setw(10)
-      << c.total_findings;
+      << c.total_findings << std::setw(9) << std::setprecision(3) << c.seconds;
     bool first = true;
     for (const auto& [k, v] : c.figures) {
       s << (first ? "" : ", ") << k << "=" << std::setprecision(4) << v;
@@ -56,6 +59,7 @@ std::string report_to_table(const VerifyReport& report, int findings_per_check) 
     }
     if (c.total_findings > shown) s << "  " << c.name << ": ... " << (c.total_findings - shown) << " more\n";
   }
+  s << "setup (geometry, incidences, labels): " << std::setprecision(3) << report.setup_seconds << " s\n";
   s << (report.passed() ? "verify: all requested checks passed\n" : "verify: FAILED\n");
   return s.str();
 }

@@ -3,6 +3,7 @@
 #include "verify/verify.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -104,6 +105,9 @@ VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& input_mesh, const
   require_mesh_in_range(psc, input_mesh);
 
   VerifyReport report;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const auto t_setup = Clock::now();
   const InputGeometry geometry(psc);
   const Incidences inc = derive_incidences(psc);
   const double tol = options.tolerance_rel * geometry.diagonal();
@@ -135,8 +139,10 @@ VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& input_mesh, const
   for (const auto& c : mesh.corners)
     if (c.corner >= 0 && ctx.corner_vertex[c.corner] < 0) ctx.corner_vertex[c.corner] = c.vertex;
 
+  report.setup_seconds = since(t_setup);
   for (const auto& name : all_check_names()) {
     if (std::find(requested.begin(), requested.end(), name) == requested.end()) continue;
+    const auto t0 = Clock::now();
     CheckResult r;
     if (name == "vertices") r = check_vertices(ctx);
     else if (name == "manifold") r = check_manifold(ctx);
@@ -145,6 +151,7 @@ VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& input_mesh, const
     else if (name == "tbp") r = check_tbp(ctx);
     else r = check_quality(ctx);
     r.name = name;
+    r.seconds = since(t0);
     report.checks.push_back(std::move(r));
   }
   return report;

@@ -36,6 +36,7 @@ struct CheckResult {
   std::vector<std::pair<std::string, double>> figures;
   std::vector<std::string> notes;  // what was not applicable or approximated, and why
   nlohmann::json details = nlohmann::json::object();  // per-element tables, histograms
+  double seconds = 0;  // wall time of this check
 
   // Number of findings of this kind (optionally on this element) among the listed ones.
   int count(const std::string& kind, const std::string& element = "") const;
@@ -66,6 +67,8 @@ struct VerifyReport {
   // Whole-run remarks, e.g. that labels were assigned by geometry.
   std::vector<std::string> notes;
   bool labels_assigned_by_geometry = false;
+  // Wall time of the preparation (input geometry, incidences, label assignment).
+  double setup_seconds = 0;
   bool passed() const;  // no requested check failed (n/a does not fail)
   const CheckResult* find(const std::string& name) const;  // nullptr when not run
 };
