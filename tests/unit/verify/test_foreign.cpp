@@ -139,5 +139,29 @@ TEST(Foreign, CommandLine) {
   EXPECT_EQ(run_command(bin + " verify " + psc + " " + (dir.path / "missing.mesh").string(), &out), 2) << out;
 }
 
+// The real thing: CGAL Mesh_3 on fandisk and TetGen on part, run through
+// `delpsc peer`, judged by `delpsc verify`. TetGen's Steiner points on the
+// facets sit about 1.3e-6 diagonals off part's patches, so it is judged at
+// 1e-5 (the default 1e-6 names those vertices).
+TEST(Foreign, CgalMesh3AndTetgenOutputsOnCadModels) {
+  TempDir dir;
+  const std::string bin = DELPSC_BINARY;
+  const std::string data = DELPSC_CGAL_DATA;
+  const auto d = dir.path.string();
+  std::string out;
+  ASSERT_EQ(run_command(bin + " import " + data + "/fandisk.off -o " + d + "/fandisk.psc.json", &out), 0) << out;
+  ASSERT_EQ(run_command(bin + " peer cgal " + d + "/fandisk.psc.json -o " + d + "/fandisk.mesh --lambda-rel 0.05", &out), 0)
+      << out;
+  out.clear();
+  EXPECT_EQ(run_command(bin + " verify " + d + "/fandisk.psc.json " + d + "/fandisk.mesh", &out), 0) << out;
+  EXPECT_NE(out.find("by geometry"), std::string::npos) << out;
+
+  ASSERT_EQ(run_command(bin + " import " + data + "/part.off -o " + d + "/part.psc.json", &out), 0) << out;
+  ASSERT_EQ(run_command(bin + " peer tetgen " + d + "/part.psc.json -o " + d + "/part.mesh", &out), 0) << out;
+  out.clear();
+  EXPECT_EQ(run_command(bin + " verify " + d + "/part.psc.json " + d + "/part.mesh --tolerance 1e-5", &out), 0) << out;
+  EXPECT_NE(out.find("no edges"), std::string::npos) << out;  // TetGen writes none: derived from the triangles
+}
+
 }  // namespace
 }  // namespace delpsc
