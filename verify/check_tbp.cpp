@@ -12,13 +12,15 @@
 //  (2,2) a Voronoi facet meets a patch in at most one arc (counted by its
 //        endpoints on the facet's edges and on the patch's boundary curves);
 //  (3,1) a Voronoi cell meets a curve in at most one arc;
+//  (3,2) a Voronoi cell meets a patch in a region bounded by one loop;
 //  P2    every face meets a unique lowest-dimensional element and otherwise
 //        only elements having it on their boundary.
-// Not decided (noted in the report): closed loops of a facet inside a patch
-// that touch no Voronoi edge, and (3,2), (3,3), (2,3) beyond what their
-// boundaries show.
+// Not decided (noted in the report): closed loops that meet no Voronoi edge
+// and no curve, a handle inside one cell (one loop, yet not a disk), and
+// (2,3), (3,3) beyond what their boundaries show.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -149,6 +151,17 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     return cell_volume.at(c);
   };
 
+  // Boundary graph of each Vp ∩ sigma, for (3,2): nodes are the crossings
+  // of Voronoi edges with patches, of curves with Voronoi facets, corners and
+  // closed curves' starting points; arcs join them along facets and curves.
+  int next_node = static_cast<int>(psc.corners.size());  // corner k is node k
+  std::vector<Point3> node_pos;                           // where each node lies
+  for (int k : psc.corners) node_pos.push_back(psc.vertices[k]);
+  std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_hit_nodes;  // -> (patch, node)
+  std::map<std::pair<std::array<int, 2>, int>, std::vector<int>> crossing_nodes;  // ((u,v), curve) -> nodes
+  struct Run { int curve, owner, from, to; };
+  std::vector<Run> curve_runs;
+
   // Voronoi edges: crossings with patches, per Delaunay triangle.
   std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_patch_hits;  // -> (patch, count)
   std::vector<std::set<std::array<int, 3>>> restricted_tris(psc.patches.size());
@@ -170,7 +183,11 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     }
     ++edges_checked;
     std::map<int, int> per_patch;
-    for (const auto& h : hits) per_patch[h.patch]++;
+    for (const auto& h : hits) {
+      per_patch[h.patch]++;
+      facet_hit_nodes[key].push_back({h.patch, next_node++});
+      node_pos.push_back(h.x);
+    }
     std::vector<Elem> met;
     for (const auto& [p, n] : per_patch) {
       restricted_tris[p].insert(key);
@@ -238,6 +255,12 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     const Point3& start = psc.vertices[curve.vertices[0]];
     VH cur = rt.nearest_power_vertex(BP(start[0], start[1], start[2]));
     std::vector<int> seq{cur->info()};
+    const auto ends = ctx.inc.curve_corners[c];
+    const bool open = !curve.closed && ends[0] >= 0;
+    const int start_node = open ? ends[0] : next_node++;
+    if (!open) node_pos.push_back(start);
+    const int end_node = open ? ends[1] : start_node;
+    int run_from = start_node;
     for (int s = 0; s < curve.edge_count(); ++s) {
       const Point3& a = psc.vertices[curve.vertices[s]];
       const Point3& b = psc.vertices[curve.vertices[(s + 1) % n]];
@@ -262,12 +285,18 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
         if (next == VH()) break;
         const auto key = edge_key(cur->info(), next->info());
         facet_curve_crossings[{key, static_cast<int>(c)}]++;
+        const int node = next_node++;
+        node_pos.push_back({a[0] + best * (b[0] - a[0]), a[1] + best * (b[1] - a[1]), a[2] + best * (b[2] - a[2])});
+        crossing_nodes[{key, static_cast<int>(c)}].push_back(node);
+        curve_runs.push_back({static_cast<int>(c), cur->info(), run_from, node});
+        run_from = node;
         restricted_edges[c].insert(key);
         cur = next;
         t = best;
         seq.push_back(cur->info());
       }
     }
+    curve_runs.push_back({static_cast<int>(c), cur->info(), run_from, end_node});
     // Runs of each owner along the curve: the arcs of its cell on the curve.
     std::vector<int> runs;
     for (size_t i = 0; i < seq.size(); ++i)
@@ -294,12 +323,18 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     }
 
   // Voronoi facets: arcs on patches (by endpoints) and P2.
+  struct LoopGraph {
+    std::vector<int> nodes;
+    std::vector<std::array<int, 2>> arcs;
+  };
+  std::map<std::pair<int, int>, LoopGraph> loop_graphs;  // (vertex, patch)
   std::map<std::array<int, 2>, std::vector<int>> edge_curves;
   for (const auto& [kc, k] : facet_curve_crossings) edge_curves[kc.first].push_back(kc.second);
   long facets_checked = 0;
   for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
     const auto key = edge_key(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
     std::map<int, int> endpoints;  // patch -> arc endpoints on this facet
+    std::map<int, std::vector<int>> endpoint_nodes;  // patch -> those endpoints' nodes
     std::set<int> vols;
     auto fc = rt.incident_facets(*e), done = fc;
     do {
@@ -310,6 +345,9 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
         const auto it = facet_patch_hits.find(sorted_key(fk));
         if (it != facet_patch_hits.end())
           for (const auto& [p, cnt] : it->second) endpoints[p] += cnt;
+        const auto hn = facet_hit_nodes.find(sorted_key(fk));
+        if (hn != facet_hit_nodes.end())
+          for (const auto& [p, node] : hn->second) endpoint_nodes[p].push_back(node);
       }
       const int cv = volume_of_cell(fc->first);
       if (cv >= 0) vols.insert(cv);
@@ -321,9 +359,35 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       for (int c : ec->second) {
         met.push_back({1, c});
         for (int p : ctx.inc.curve_patches[c])
-          if (Closure::has(ctx.inc.patch_curves[p], c)) endpoints[p] += facet_curve_crossings[{key, c}];
+          if (Closure::has(ctx.inc.patch_curves[p], c)) {
+            endpoints[p] += facet_curve_crossings[{key, c}];
+            for (int node : crossing_nodes[{key, c}]) endpoint_nodes[p].push_back(node);
+          }
       }
     ++facets_checked;
+    // The facet's arcs on each patch bound the cells of both its vertices.
+    for (const auto& [p, nodes] : endpoint_nodes)
+      for (int owner : key) {
+        auto& gr = loop_graphs[{owner, p}];
+        gr.nodes.insert(gr.nodes.end(), nodes.begin(), nodes.end());
+        // Two endpoints make one arc; more (a (2,2) violation) are paired
+        // nearest first, as arcs of one sheet of the patch end close together.
+        std::vector<int> left = nodes;
+        while (left.size() >= 2) {
+          size_t bi = 0, bj = 1;
+          double bd = std::numeric_limits<double>::infinity();
+          for (size_t i = 0; i < left.size(); ++i)
+            for (size_t j = i + 1; j < left.size(); ++j) {
+              const Point3& x = node_pos[left[i]];
+              const Point3& y = node_pos[left[j]];
+              const double d = std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]);
+              if (d < bd) bd = d, bi = i, bj = j;
+            }
+          gr.arcs.push_back({left[bi], left[bj]});
+          left.erase(left.begin() + static_cast<long>(bj));
+          left.erase(left.begin() + static_cast<long>(bi));
+        }
+      }
     for (const auto& [p, k] : endpoints) {
       if (k == 0) continue;
       met.push_back({2, p});
@@ -350,6 +414,32 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                     "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + names +
                         ": no unique lowest element incident to the others (P2)");
       }
+    }
+  }
+
+  // (3,2): Vp ∩ sigma is a disk only if its boundary is one loop. Curve arcs
+  // inside Vp join the graph of every patch the curve bounds.
+  for (const auto& run : curve_runs)
+    for (int p : ctx.inc.curve_patches[run.curve])
+      if (Closure::has(ctx.inc.patch_curves[p], run.curve)) {
+        auto& gr = loop_graphs[{run.owner, p}];
+        gr.nodes.push_back(run.from);
+        gr.nodes.push_back(run.to);
+        gr.arcs.push_back({run.from, run.to});
+      }
+  for (auto& [vp, gr] : loop_graphs) {
+    std::sort(gr.nodes.begin(), gr.nodes.end());
+    gr.nodes.erase(std::unique(gr.nodes.begin(), gr.nodes.end()), gr.nodes.end());
+    auto idx = [&](int n) { return static_cast<int>(std::lower_bound(gr.nodes.begin(), gr.nodes.end(), n) - gr.nodes.begin()); };
+    UnionFind uf(static_cast<int>(gr.nodes.size()));
+    for (const auto& a : gr.arcs) uf.unite(idx(a[0]), idx(a[1]));
+    int loops = 0;
+    for (size_t i = 0; i < gr.nodes.size(); ++i) loops += uf.find(static_cast<int>(i)) == static_cast<int>(i);
+    if (loops > 1) {
+      tally.add(3, 2);
+      add_finding(r, ctx, "cell-meets-patch-not-in-a-disk", patch_name(vp.second), {vp.first},
+                  "the Voronoi cell of vertex " + std::to_string(vp.first) + " meets " + patch_name(vp.second) +
+                      " in a region bounded by " + std::to_string(loops) + " loops, not a disk");
     }
   }
 
@@ -446,8 +536,9 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     r.figures.push_back({name, static_cast<double>(v)});
   }
   if (walk_stalls > 0) r.notes.push_back(std::to_string(walk_stalls) + " curve walks stopped at their step budget");
-  r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (3,1) and P2; (2,2) counts arc endpoints, so a closed loop of a "
-                    "facet inside a patch is not seen; (2,3) (3,2) (3,3) are judged only through their boundaries");
+  r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (3,1) (3,2) and P2; (2,2) counts arc endpoints and (3,2) counts "
+                    "boundary loops, so closed loops that meet no Voronoi edge and no curve, and handles inside one "
+                    "cell, are not seen; (2,3) (3,3) are judged only through their boundaries");
   return r;
 }
 

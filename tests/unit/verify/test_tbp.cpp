@@ -68,6 +68,8 @@ TEST(Tbp, VoronoiEdgeCrossingAPatchTwiceFails) {
   EXPECT_EQ(t.status, CheckStatus::Fail);
   EXPECT_GT(t.count("edge-meets-patch-more-than-once", "patch:0"), 0) << dump(t);
   EXPECT_GT(t.figure("violations_k1_j2"), 0.0);
+  // The top points' cells reach through the bottom too: two disks, two loops (3,2).
+  EXPECT_GT(t.figure("violations_k3_j2"), 0.0) << dump(t);
   // Its own restricted complex, so that part agrees.
   EXPECT_EQ(t.figure("restricted_delaunay_mismatches"), 0.0);
 }
