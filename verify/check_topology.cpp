@@ -212,7 +212,7 @@ CheckResult check_topology(const VerifyContext& ctx) {
     const auto mb = z2_betti_numbers(s);
     const long long mchi = euler_characteristic(s);
     // Input: its corners, curves and patches; a volume adds its interior,
-    // which changes chi by -chi(bd V)/2 and leaves b0 alone.
+    // which changes chi by -chi(V) = -chi(bd V)/2 and joins its boundary's components.
     std::vector<std::vector<int>> in;
     for (int k : psc.corners) in.push_back({k});
     for (const auto& c : psc.curves) {
@@ -239,6 +239,25 @@ CheckResult check_topology(const VerifyContext& ctx) {
     if (full_betti) {
       if (!same_betti(mb, ib)) mismatch("betti-mismatch", "complex", "Betti numbers", betti_text(mb), betti_text(ib));
     } else {
+      // b0 of |D|: a volume joins the surfaces that bound it.
+      UnionFind uf(static_cast<int>(psc.vertices.size()));
+      std::vector<char> used(psc.vertices.size(), 0);
+      for (const auto& simplex : in) {
+        for (int v : simplex) used[v] = 1;
+        for (size_t i = 1; i < simplex.size(); ++i) uf.unite(simplex[0], simplex[i]);
+      }
+      for (size_t v = 0; v < psc.volumes.size(); ++v) {
+        int first = -1;
+        for (int p : ctx.inc.volume_patches[v])
+          for (const auto& t : psc.patches[p].triangles) {
+            if (first < 0) first = t[0];
+            uf.unite(first, t[0]);
+            break;
+          }
+      }
+      int components = 0;
+      for (size_t v = 0; v < psc.vertices.size(); ++v) components += used[v] && uf.find(static_cast<int>(v)) == static_cast<int>(v);
+      if (!ib.empty()) ib[0] = components;
       const int mb0 = mb.empty() ? 0 : mb[0], ib0 = ib.empty() ? 0 : ib[0];
       if (mb0 != ib0) mismatch("betti-mismatch", "complex", "b0", std::to_string(mb0), std::to_string(ib0));
       r.notes.push_back("whole complex: only b0 and the Euler characteristic are compared (the input's volumes are not "

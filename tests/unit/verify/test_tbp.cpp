@@ -74,6 +74,46 @@ TEST(Tbp, VoronoiEdgeCrossingAPatchTwiceFails) {
   EXPECT_EQ(t.figure("restricted_delaunay_mismatches"), 0.0);
 }
 
+// Two nested blobs bounding a shell, sampled on the outer one only: the
+// Voronoi edges of the outer triangles run through the inner patch as well,
+// so no unique lowest element exists for them (P2).
+TEST(Tbp, VoronoiEdgeMeetingTwoPatchesFailsP2) {
+  const auto r1 = [](double, double, double) { return 1.0; };
+  Psc outer = testing::make_blob(2, r1, {1.0, 0.9, 0.8});
+  const Psc inner = testing::make_blob(2, r1, {0.5, 0.45, 0.4});
+  Psc psc = outer;
+  const int offset = static_cast<int>(psc.vertices.size());
+  psc.vertices.insert(psc.vertices.end(), inner.vertices.begin(), inner.vertices.end());
+  Patch in = inner.patches[0];
+  for (auto& t : in.triangles)
+    for (int& v : t) v += offset;
+  in.volumes = {0, -1};  // its outward normal points into the shell
+  psc.patches.push_back(in);
+  const std::vector<Point3> pts(outer.vertices.begin(), outer.vertices.begin() + testing::icosphere_vertices(1));
+  const auto mesh = restricted_delaunay_complex(psc, pts, std::vector<double>(pts.size(), 0.0));
+
+  // Sampled densely on both, the shell passes every check (a volume with a cavity: b = 1, 0, 1).
+  std::vector<Point3> both = psc.vertices;
+  const auto good = restricted_delaunay_complex(psc, both, std::vector<double>(both.size(), 0.0));
+  const auto all = verify_mesh(psc, good);
+  for (const auto& chk : all.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+  for (const auto& row : all.find("topology")->details["elements"])
+    if (row["element"] == "volume:0") EXPECT_EQ(row["input_betti"], nlohmann::json::array({1, 0, 1, 0}));
+  VerifyOptions o;
+  o.checks = {"tbp"};
+  o.max_findings = 1000;
+  const auto r = verify_mesh(psc, mesh, o);
+  const auto& t = r.checks.at(0);
+  EXPECT_EQ(t.status, CheckStatus::Fail);
+  EXPECT_GT(t.count("face-meets-non-incident-elements", "patch:0"), 0) << dump(t);
+  EXPECT_GT(t.figure("violations_k1_p2"), 0.0) << dump(t);
+  bool names_both = false;
+  for (const auto& f : t.findings)
+    if (f.kind == "face-meets-non-incident-elements" && f.simplex.size() == 3)
+      names_both = names_both || (f.message.find("patch:0, patch:1") != std::string::npos);
+  EXPECT_TRUE(names_both) << dump(t);
+}
+
 // A helix from corner:0 to corner:1 (its radius varies, so the sample has
 // no screw symmetry, whose cospherical points would make the diagram
 // degenerate), sampled every `step` polyline vertices with balls of radius
