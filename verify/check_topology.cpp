@@ -279,7 +279,7 @@ CheckResult check_topology(const VerifyContext& ctx) {
     if (mesh_side != input_side) {
       ++incidence_mismatches;
       add_finding(r, ctx, "incidence-mismatch", element, {},
-                  "in the mesh " + element + " is bounded by " + what + " " + simplex_text(mesh_side) + ", in the input by " +
+                  "in the mesh " + element + " has the " + what + " " + simplex_text(mesh_side) + ", in the input " +
                       simplex_text(input_side));
     }
   };
@@ -320,6 +320,15 @@ CheckResult check_topology(const VerifyContext& ctx) {
           break;
         }
     incidence(patch_name(static_cast<int>(p)), "curves", mesh_curves, ctx.inc.patch_curves[p]);
+    // Corners of the patch must be vertices of its mesh.
+    std::vector<int> verts;
+    for (const auto& t : tris) verts.insert(verts.end(), t.begin(), t.end());
+    std::sort(verts.begin(), verts.end());
+    std::vector<int> mesh_corners;
+    for (size_t k = 0; k < psc.corners.size(); ++k)
+      if (ctx.corner_vertex[k] >= 0 && std::binary_search(verts.begin(), verts.end(), ctx.corner_vertex[k]))
+        mesh_corners.push_back(static_cast<int>(k));
+    incidence(patch_name(static_cast<int>(p)), "corners", mesh_corners, ctx.inc.patch_corners[p]);
   }
   for (size_t v = 0; v < psc.volumes.size(); ++v) {
     std::vector<std::array<int, 3>> faces;

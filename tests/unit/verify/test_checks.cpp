@@ -239,6 +239,21 @@ TEST(Checks, CurveWithGapFailsManifoldAndTopology) {
   EXPECT_EQ(get(r, "boundary").count("curve-end-not-corner", "curve:3"), 2);
 }
 
+TEST(Checks, CornerCellOnADetachedVertexFailsIncidences) {
+  auto c = make_cube(kN);
+  // corner:0 (the origin) now names a fresh vertex at the same place, used by no cell.
+  c.mesh.points.push_back(c.mesh.points[c.mesh.corners[0].vertex]);
+  c.mesh.weights.push_back(0);
+  c.mesh.point_dimension.push_back(0);
+  c.mesh.corners[0].vertex = static_cast<int>(c.mesh.points.size()) - 1;
+  const auto r = run(c, {"vertices", "topology", "boundary"});
+  EXPECT_EQ(get(r, "vertices").status, CheckStatus::Pass) << dump(get(r, "vertices"));
+  const auto& t = get(r, "topology");
+  for (const char* p : {"patch:0", "patch:2", "patch:4"}) EXPECT_EQ(t.count("incidence-mismatch", p), 1) << p << dump(t);
+  EXPECT_EQ(t.count("betti-mismatch", "complex"), 1) << dump(t);
+  EXPECT_EQ(get(r, "boundary").count("curve-corner-not-end"), 3) << dump(get(r, "boundary"));
+}
+
 TEST(Checks, QualityThresholds) {
   const auto c = make_cube(kN);
   VerifyOptions o;
