@@ -26,7 +26,7 @@ struct MeshParameters {
   // Size bound lambda: triangles with size(t, sigma) > lambda are refined.
   // When lambda <= 0 it is lambda_rel times the input's bounding-box diagonal.
   double lambda = 0;
-  double lambda_rel = 0.02;
+  double lambda_rel = 0.015;
   // Radius-edge bound rho0 (> 1) for tetrahedra (Mesh3Complex).
   double rho = 2.0;
   // Stop after Mesh2Complex: no tetrahedra in the output.

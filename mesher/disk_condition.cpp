@@ -1,7 +1,7 @@
 #include "mesher/disk_condition.h"
 
 #include <algorithm>
-#include <map>
+#include <vector>
 
 namespace delpsc::mesher {
 
@@ -34,16 +34,35 @@ DiskVerdict disk_condition(int p, const std::vector<UmbrellaTriangle>& umbrella,
     for (const UmbrellaTriangle& t : umbrella)
       for (int q : t.link)
         if (traits(q).on_d1 && !adjacent(p, q)) return DiskVerdict::NonAdjacentD1;
+  // Umbrellas are small (a dozen triangles): flat vectors, linear search.
+  struct Node {
+    int v;
+    int nb[2];
+    int deg;
+  };
+  std::vector<Node> graph;
+  std::vector<int> stack;
+  std::vector<char> seen;
   for (int sigma : tp.patches) {
     // The link of p in sigma: edge opposite p in every triangle of sigma.
-    std::map<int, std::vector<int>> graph;
+    graph.clear();
     int edges = 0;
+    auto node = [&graph](int v) -> Node& {
+      for (Node& n : graph)
+        if (n.v == v) return n;
+      graph.push_back(Node{v, {-1, -1}, 0});
+      return graph.back();
+    };
+    bool not_disk = false;
     for (const UmbrellaTriangle& t : umbrella) {
       if (t.patch != sigma) continue;
       for (int q : t.link)
         if (!contains(traits(q).patches, sigma)) return DiskVerdict::ForeignVertex;
-      graph[t.link[0]].push_back(t.link[1]);
-      graph[t.link[1]].push_back(t.link[0]);
+      for (int e = 0; e < 2; ++e) {
+        Node& n = node(t.link[e]);
+        if (n.deg >= 2) not_disk = true;
+        else n.nb[n.deg++] = t.link[1 - e];
+      }
       ++edges;
     }
     if (edges == 0) {
@@ -51,23 +70,26 @@ DiskVerdict disk_condition(int p, const std::vector<UmbrellaTriangle>& umbrella,
       if (tp.on_d1) return DiskVerdict::Empty;
       continue;
     }
+    if (not_disk) return DiskVerdict::NotDisk;
     int ends = 0;
-    for (const auto& [v, nb] : graph) {
-      if (nb.size() > 2) return DiskVerdict::NotDisk;
-      if (nb.size() == 1) ++ends;
+    for (const Node& n : graph) {
+      if (n.deg == 1) ++ends;
       // A repeated link edge (two triangles on the same edge) is no disk.
-      if (nb.size() == 2 && nb[0] == nb[1]) return DiskVerdict::NotDisk;
+      if (n.deg == 2 && n.nb[0] == n.nb[1]) return DiskVerdict::NotDisk;
     }
-    // Connected: walk from the smallest vertex.
-    std::vector<int> stack{graph.begin()->first};
-    std::map<int, bool> seen{{stack.back(), true}};
+    // Connected: walk from the first vertex.
+    seen.assign(graph.size(), 0);
+    stack.assign(1, 0);
+    seen[0] = 1;
+    size_t reached = 1;
     while (!stack.empty()) {
-      const int v = stack.back();
+      const Node& n = graph[stack.back()];
       stack.pop_back();
-      for (int w : graph[v])
-        if (!seen[w]) seen[w] = true, stack.push_back(w);
+      for (int k = 0; k < n.deg; ++k)
+        for (size_t j = 0; j < graph.size(); ++j)
+          if (graph[j].v == n.nb[k] && !seen[j]) seen[j] = 1, ++reached, stack.push_back(static_cast<int>(j));
     }
-    if (seen.size() != graph.size()) return DiskVerdict::NotDisk;
+    if (reached != graph.size()) return DiskVerdict::NotDisk;
     const bool boundary = contains(tp.boundary_patches, sigma);
     if (ends == 0 && (boundary || edges < 3)) return DiskVerdict::WrongBoundary;
     if (ends == 2 && !boundary) return DiskVerdict::WrongBoundary;

@@ -39,6 +39,7 @@ struct VertexId { int id = -1; };
 // move the last bits.
 struct CellLabel {
   int id = -2;
+  long stamp = -1;  // marks cells already visited in one star walk
   bool has_ortho = false;
   K::Point_3 ortho;
 };
@@ -145,6 +146,11 @@ class Mesher {
     if (!l.has_ortho) {
       std::array<VH, 4> v{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
       std::sort(v.begin(), v.end(), [](VH a, VH b) { return a->info().id < b->info().id; });
+      // The robust construction wants positive orientation; otherwise its
+      // fast path always fails over to exact arithmetic.
+      if (CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
+                            v[3]->point().point()) == CGAL::NEGATIVE)
+        std::swap(v[2], v[3]);
       l.ortho = rt_.geom_traits().construct_weighted_circumcenter_3_object()(
           v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point());
       l.has_ortho = true;
@@ -166,7 +172,7 @@ class Mesher {
   // --- Mesh2Complex
   std::vector<UmbrellaTriangle> umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const;
   enum class Outcome { Inserted, BallRefined, Skipped, Failed };
-  Outcome try_insert_surface_point(const Hit& h, CH hint, bool disk);
+  Outcome try_insert_surface_point(const Hit& h, const Key& facet, CH hint, bool disk);
   bool mesh2();
   // --- Mesh3Complex
   void label_cells();
@@ -207,7 +213,7 @@ class Mesher {
   std::unordered_map<Key, Entry, KeyHash> restricted_;
   bool surface_changed_ = false;
   std::vector<CH> star_;
-  std::vector<Key> done_;
+  long stamp_ = 0;
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
   std::vector<char> in_dirty_;
   // Max-size first; ties by key (deterministic).
@@ -338,10 +344,15 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
   records_[id].vh = v;
   star_.clear();
   rt_.incident_cells(v, std::back_inserter(star_));
-  done_.clear();
   surface_changed_ = false;
-  for (CH c : star_)
-    for (int i = 0; i < 4; ++i) store_facet(Facet(c, i), &old, &done_);
+  // Each facet once: a facet through v is shared by two star cells, done
+  // from the first visited.
+  ++stamp_;
+  for (CH c : star_) {
+    c->info().stamp = stamp_;
+    for (int i = 0; i < 4; ++i)
+      if (c->vertex(i) == v || c->neighbor(i)->info().stamp != stamp_) store_facet(Facet(c, i), &old, nullptr);
+  }
   // Whatever is left in `old` was restricted and is gone.
   for (const auto& [k, h] : old)
     if (k[0] >= 0) {
@@ -515,19 +526,20 @@ std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key,
   return umb;
 }
 
-Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, CH hint, bool disk) {
-  // A Voronoi point inside a protecting ball means the balls are too big
-  // there (protection property 2 is violated in practice): refine them.
-  const P3 x = to_cgal(h.x);
-  VH q = rt_.nearest_power_vertex(x, hint);
-  if (q == VH()) return Outcome::Skipped;
-  const double pw = CGAL::to_double(CGAL::squared_distance(x, q->point().point())) - q->point().weight();
-  if (pw <= 1e-14 * diag_ * diag_) {
-    const VertexRecord& r = records_[q->info().id];
-    if (r.ball >= 0 && q->point().weight() > 0) {
+Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet, CH hint, bool disk) {
+  // x lies on the facet's Voronoi edge, so its power distance to every
+  // vertex is at least size^2 (reached at the facet's vertices). A size of
+  // (nearly) zero means x is on or inside protecting balls, which the
+  // protection properties forbid: the balls there are too big, refine them.
+  if (h.size <= 1e-7 * diag_) {
+    int q = -1;
+    for (int u : facet)
+      if (records_[u].ball >= 0 && (q < 0 || records_[u].w > records_[q].w)) q = u;
+    if (q >= 0 && records_[q].w > 0) {
+      const VertexRecord& r = records_[q];
       if (std::getenv("DELPSC_DEBUG"))
-        std::fprintf(stderr, "ball refinement: point inside ball %d (%d:%d r=%g), power %g\n", q->info().id, r.dim,
-                     r.element, r.w, pw);
+        std::fprintf(stderr, "ball refinement: point on ball %d (%d:%d r=%g), size %g\n", q, r.dim, r.element, r.w,
+                     h.size);
       ++result_.stats.ball_refinements;
       std::vector<VertexRecord> keep;
       for (const VertexRecord& k : records_)
@@ -596,7 +608,7 @@ bool Mesher::mesh2() {
       }
       if (!best) continue;
       const Hit h = *best;
-      const Outcome o = try_insert_surface_point(h, restricted_[best_key].cell, true);
+      const Outcome o = try_insert_surface_point(h, best_key, restricted_[best_key].cell, true);
       if (o == Outcome::Failed) return false;
       continue;
     }
@@ -610,7 +622,7 @@ bool Mesher::mesh2() {
         if (x.size == item.first) h = &x;
       if (!h) continue;
       const Hit copy = *h;
-      const Outcome o = try_insert_surface_point(copy, restricted_[item.second].cell, false);
+      const Outcome o = try_insert_surface_point(copy, item.second, restricted_[item.second].cell, false);
       if (o == Outcome::Failed) return false;
       continue;
     }
