@@ -174,6 +174,7 @@ class Mesher {
   enum class Outcome { Inserted, BallRefined, Skipped, Failed };
   Outcome try_insert_surface_point(const Hit& h, const Key& facet, CH hint, bool disk);
   bool mesh2();
+  int seed_empty_patches();
   // --- Mesh3Complex
   void label_cells();
   bool mesh3(bool* surface_changed);
@@ -214,6 +215,7 @@ class Mesher {
   bool surface_changed_ = false;
   std::vector<CH> star_;
   long stamp_ = 0;
+  std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
   std::vector<char> in_dirty_;
   // Max-size first; ties by key (deterministic).
@@ -382,6 +384,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   records_.clear();
   restricted_.clear();
   dirty_ = {};
+  starved_.clear();
   in_dirty_.clear();
   dc_attempts_.clear();
   size_queue_ = {};
@@ -589,6 +592,12 @@ bool Mesher::mesh2() {
           best = h, best_key = k;
       const int ball = records_[v].ball;
       const bool stuck = ++dc_attempts_[v] > 5000;
+      if (!best && verdict == DiskVerdict::Empty && !stuck) {
+        // No triangle at all at p yet: it may get some as the surface
+        // refines; seed_empty_patches() helps at the end if not.
+        starved_.push_back(v);
+        continue;
+      }
       if ((!best || stuck) && ball >= 0) {
         // Nothing to insert (or repairs do not converge) at a weighted
         // point: the balls around it are too big.
@@ -628,6 +637,90 @@ bool Mesher::mesh2() {
     }
     return true;
   }
+}
+
+// A patch no Voronoi edge meets yet (a closed surface with only its three
+// seed balls, a tiny patch) has no triangles and nothing to refine: insert
+// its input vertex farthest (in power distance) from the sample. Returns how
+// many points were inserted.
+int Mesher::seed_empty_patches() {
+  std::vector<char> has(psc_.patches.size(), 0);
+  for (const auto& [k, e] : restricted_)
+    for (const Hit& h : e.hits) has[h.patch] = 1;
+  std::vector<char> on_curve(psc_.vertices.size(), 0);
+  for (const Curve& c : psc_.curves)
+    for (int v : c.vertices) on_curve[v] = 1;
+  for (int v : psc_.corners) on_curve[v] = 1;
+  int inserted = 0;
+  // A point of D1 still without triangles on a patch containing it: a
+  // sample of that patch next to it (outside every ball).
+  std::vector<int> starved;
+  starved.swap(starved_);
+  std::sort(starved.begin(), starved.end());
+  starved.erase(std::unique(starved.begin(), starved.end()), starved.end());
+  for (int u : starved) {
+    if (records_[u].dim < 0 || records_[u].vh == VH()) continue;
+    const auto umb = umbrella(u, nullptr);
+    for (int sigma : records_[u].traits.patches) {
+      if (std::any_of(umb.begin(), umb.end(), [sigma](const UmbrellaTriangle& t) { return t.patch == sigma; }))
+        continue;
+      Point3 best{0, 0, 0};
+      double best_d = 1e300;
+      CH hint = records_[u].vh->cell();
+      for (const auto& t : psc_.patches[sigma].triangles) {
+        const Point3& a = psc_.vertices[t[0]];
+        const Point3& b = psc_.vertices[t[1]];
+        const Point3& c = psc_.vertices[t[2]];
+        const Point3 g{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+        const double d = distance(g, records_[u].p);
+        if (d >= best_d) continue;
+        VH q = rt_.nearest_power_vertex(to_cgal(g), hint);
+        if (q == VH()) continue;
+        const double pw = CGAL::to_double(CGAL::squared_distance(to_cgal(g), q->point().point())) -
+                          q->point().weight();
+        if (pw > 1e-6 * lambda_ * lambda_) best = g, best_d = d;
+      }
+      if (best_d == 1e300) continue;
+      VertexRecord rec;
+      rec.p = best;
+      rec.dim = 2;
+      rec.element = sigma;
+      rec.order = static_cast<double>(records_.size());
+      rec.traits.patches = {sigma};
+      if (insert_point(best, rec, hint, nullptr) != VH()) {
+        ++inserted;
+        ++result_.stats.inserted_disk;
+      }
+    }
+  }
+  for (size_t p = 0; p < psc_.patches.size(); ++p) {
+    if (has[p]) continue;
+    int best = -1;
+    double best_pw = 1e-12 * diag_ * diag_;
+    CH hint;
+    for (const auto& t : psc_.patches[p].triangles)
+      for (int v : t) {
+        if (on_curve[v]) continue;
+        const P3 x = to_cgal(psc_.vertices[v]);
+        VH q = rt_.nearest_power_vertex(x, hint);
+        if (q == VH()) continue;
+        hint = q->cell();
+        const double pw = CGAL::to_double(CGAL::squared_distance(x, q->point().point())) - q->point().weight();
+        if (pw > best_pw || (pw == best_pw && v < best)) best_pw = pw, best = v;
+      }
+    if (best < 0) continue;
+    VertexRecord rec;
+    rec.p = psc_.vertices[best];
+    rec.dim = 2;
+    rec.element = static_cast<int>(p);
+    rec.order = static_cast<double>(records_.size());
+    rec.traits.patches = {static_cast<int>(p)};
+    if (insert_point(rec.p, rec, hint, nullptr) != VH()) {
+      ++inserted;
+      ++result_.stats.inserted_disk;
+    }
+  }
+  return inserted;
 }
 
 void Mesher::label_cells() {
@@ -837,6 +930,7 @@ MeshResult Mesher::run() {
   result_.stats.seconds_protection = lap();
   if (ok) {
     ok = mesh2();
+    for (int round = 0; ok && round < 1000 && seed_empty_patches() > 0; ++round) ok = mesh2();
     result_.stats.seconds_surface += lap();
     for (int round = 0; ok && !params_.surface_only && round < 4; ++round) {
       bool changed = false;
