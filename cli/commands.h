@@ -19,6 +19,7 @@ void add_render_command(CLI::App& app, Action& action);
 void add_report_command(CLI::App& app, Action& action);
 void add_bench_command(CLI::App& app, Action& action);
 void add_generate_command(CLI::App& app, Action& action);
+void add_fuzz_command(CLI::App& app, Action& action);
 void add_verify_command(CLI::App& app, Action& action);
 void add_mesh_command(CLI::App& app, Action& action);
 

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   cli::add_report_command(app, action);
   cli::add_bench_command(app, action);
   cli::add_generate_command(app, action);
+  cli::add_fuzz_command(app, action);
   cli::add_verify_command(app, action);
   cli::add_mesh_command(app, action);
   for (CLI::App* sub : app.get_subcommands({})) sub->footer(kExitCodes);

@@ -1,0 +1,175 @@
+// `delpsc fuzz --minutes M [--jobs J] [--out DIR] [--families a,b] [--seed S]`
+// A campaign of random generator cases. Each case runs in a child process
+// (`delpsc fuzz --case N`, under a time limit), so a crash or a hang is a
+// finding, not the end of the campaign. A failing case is shrunk by the child
+// and written to DIR as .psc.json + .case.json.
+#include <atomic>
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "fuzz/fuzz.h"
+#include "harness/child_process.h"
+#include "psc/errors.h"
+
+namespace delpsc::cli {
+namespace {
+
+struct FuzzArgs {
+  double minutes = 1;
+  int jobs = 0;
+  std::string out = "corpus/fuzz";
+  std::string families;
+  std::uint64_t seed = 1;
+  double lambda_rel = 0.2;
+  int halvings = 1;
+  double case_seconds = 120;
+  long case_number = -1;  // internal: run one case in this process
+  double shrink_seconds = 0;  // internal: time the child may spend shrinking
+};
+
+FuzzOptions options_of(const FuzzArgs& a) {
+  FuzzOptions o;
+  std::stringstream list(a.families);
+  for (std::string f; std::getline(list, f, ',');)
+    if (!f.empty()) o.families.push_back(f);
+  if (o.families.empty()) o.families = default_fuzz_families();
+  for (const auto& f : o.families)
+    if (!find_generator_family(f)) throw InputError("fuzz-family", f, "unknown family '" + f + "' in --families");
+  o.caps = default_fuzz_caps();
+  o.lambda_rel = a.lambda_rel;
+  o.halvings = a.halvings;
+  o.time_limit_s = a.case_seconds / 4;  // room for every lambda and the determinism rerun
+  return o;
+}
+
+GeneratorCase case_of(const FuzzArgs& a, const FuzzOptions& o, long n) {
+  return random_generator_case(a.seed * 1000003 + static_cast<std::uint64_t>(n), o.families, o.caps);
+}
+
+// The child: one case, shrunk and written when it fails; JSON on stdout.
+int run_one(const FuzzArgs& a) {
+  const FuzzOptions o = options_of(a);
+  const GeneratorCase c = case_of(a, o, a.case_number);
+  const FuzzOutcome outcome = run_fuzz_case(c, o);
+  nlohmann::json j{{"family", c.family}, {"reproduce", generator_command(c)}, {"seconds", outcome.seconds}};
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& f : outcome.failures) {
+    const GeneratorCase small = shrink_case(c, f.property, o, 24, a.shrink_seconds);
+    FuzzOutcome shrunk = run_fuzz_case(small, o);
+    if (!shrunk.fails(f.property)) shrunk = outcome;  // flaky: keep the original
+    const std::string path = write_counterexample(shrunk, f.property, a.out);
+    failures.push_back({{"property", f.property}, {"message", f.message}, {"path", path}});
+  }
+  j["failures"] = failures;
+  std::cout << j.dump() << "\n";
+  return kExitOk;
+}
+
+int run_campaign(const FuzzArgs& a) {
+  const FuzzOptions o = options_of(a);  // checks --families before starting
+  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const auto start = std::chrono::steady_clock::now();
+  const double budget_s = a.minutes * 60;
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::atomic<long> next{0};
+  std::mutex mu;
+  long tried = 0, failed_cases = 0;
+  std::map<std::string, int> by_property;
+  std::map<std::string, int> by_family;
+  std::vector<std::string> paths;
+
+  auto worker = [&] {
+    while (elapsed() < budget_s) {
+      const long n = next++;
+      std::vector<std::string> argv = {"/proc/self/exe", "fuzz", "--case", std::to_string(n),
+                                       "--seed", std::to_string(a.seed), "--out", a.out,
+                                       "--lambda-rel", std::to_string(a.lambda_rel), "--halvings",
+                                       std::to_string(a.halvings), "--case-seconds", std::to_string(a.case_seconds),
+                                       "--shrink-seconds", std::to_string(std::max(10.0, budget_s - elapsed()))};
+      if (!a.families.empty()) argv.insert(argv.end(), {"--families", a.families});
+      ChildLimits limits;
+      limits.seconds = a.case_seconds * 8;  // the case, its shrinking and rewriting
+      const ChildResult r = run_child(argv, limits);
+      std::lock_guard<std::mutex> lock(mu);
+      ++tried;
+      const std::string family = case_of(a, o, n).family;
+      ++by_family[family];
+      if (r.outcome != ChildResult::Outcome::Exited || r.exit_code != 0) {
+        ++failed_cases;
+        ++by_property[r.outcome == ChildResult::Outcome::TimedOut ? "terminates (child timed out)" : "no-crash"];
+        std::cerr << "delpsc fuzz: case " << n << " (" << generator_command(case_of(a, o, n)) << "): child "
+                  << r.describe() << "\n";
+        continue;
+      }
+      try {
+        const auto j = nlohmann::json::parse(r.out);
+        if (!j["failures"].empty()) ++failed_cases;
+        for (const auto& f : j["failures"]) {
+          ++by_property[f["property"].get<std::string>()];
+          paths.push_back(f["path"].get<std::string>());
+          std::cerr << "delpsc fuzz: " << f["property"].get<std::string>() << " fails: "
+                    << j["reproduce"].get<std::string>() << "\n  " << f["message"].get<std::string>() << "\n  -> "
+                    << f["path"].get<std::string>() << "\n";
+        }
+      } catch (const std::exception& e) {
+        ++failed_cases;
+        ++by_property["no-crash"];
+        std::cerr << "delpsc fuzz: case " << n << ": unreadable child output (" << e.what() << ")\n";
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 0; i < jobs; ++i) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+
+  const double minutes = elapsed() / 60;
+  std::cout << "delpsc fuzz: " << tried << " cases in " << std::fixed << std::setprecision(1) << minutes
+            << " min with " << jobs << " jobs (" << std::setprecision(1) << (minutes > 0 ? tried / minutes : 0)
+            << " cases/min), " << failed_cases << " failing\n";
+  std::cout << "  cases by family:";
+  for (const auto& [f, n] : by_family) std::cout << " " << f << "=" << n;
+  std::cout << "\n  failures by property:";
+  if (by_property.empty()) std::cout << " none";
+  for (const auto& [p, n] : by_property) std::cout << " " << p << "=" << n;
+  std::cout << "\n";
+  for (const auto& p : paths) std::cout << "  counterexample: " << p << "\n";
+  return failed_cases == 0 ? kExitOk : kExitCheckFailed;
+}
+
+}  // namespace
+
+void add_fuzz_command(CLI::App& app, Action& action) {
+  auto args = std::make_shared<FuzzArgs>();
+  CLI::App* sub = app.add_subcommand("fuzz", "Property-based fuzzing: random generated PSCs through the mesher, "
+                                             "judged by the checkers; failing cases are shrunk and kept");
+  sub->add_option("--minutes", args->minutes, "length of the campaign")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  sub->add_option("--jobs", args->jobs, "parallel cases (default: every core)")->check(CLI::Range(0, 256));
+  sub->add_option("--out", args->out, "where shrunk counterexamples are written")->capture_default_str();
+  sub->add_option("--families", args->families, "comma-separated families (default: all but composite)");
+  sub->add_option("--seed", args->seed, "campaign seed: case n is drawn from (seed, n)")->capture_default_str();
+  sub->add_option("--lambda-rel", args->lambda_rel, "coarsest lambda, relative to the bounding-box diagonal")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 10.0));
+  sub->add_option("--halvings", args->halvings, "halvings of lambda; topology is judged at the finest")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 6));
+  sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")->capture_default_str();
+  sub->add_option("--case", args->case_number, "run only case N of the campaign, in this process (internal)")
+      ->group("");
+  sub->add_option("--shrink-seconds", args->shrink_seconds, "time a failing case may spend shrinking (internal)")
+      ->group("");
+  sub->callback([&action, args] {
+    action = [args] { return args->case_number >= 0 ? run_one(*args) : run_campaign(*args); };
+  });
+}
+
+}  // namespace delpsc::cli

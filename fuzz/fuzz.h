@@ -1,0 +1,77 @@
+// Property-based fuzzing of the mesher and the checkers over the generator
+// families (issue 5): one case is a generator call; its properties are judged
+// by the checkers (verify/), never by what the mesher says about itself.
+// Used by tests/property (RapidCheck, short budget) and `delpsc fuzz`.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "generators/generators.h"
+
+namespace delpsc {
+
+struct FuzzOptions {
+  // Families drawn from; empty = default_fuzz_families().
+  std::vector<std::string> families;
+  // Upper bounds on fineness parameters so inputs stay small (default_fuzz_caps()).
+  ParamValues caps;
+  // The halving sequence lambda_rel, lambda_rel/2, ... (halvings + 1 runs);
+  // homeomorphism and the topological ball property are judged at the finest.
+  double lambda_rel = 0.2;
+  int halvings = 1;  // < 0: no meshing (input properties only)
+  // Budgets of every mesher run.
+  long max_vertices = 60000;
+  double time_limit_s = 60;
+  // Mesh the coarsest lambda twice and compare the outputs.
+  bool check_determinism = true;
+};
+
+// The properties, in the order they are judged.
+//   generator-valid    the generated PSC passes validate()
+//   expected-on-input  the topology checker, run on the input itself, agrees with `expected`
+//   terminates         the mesher ends within its budget at every lambda
+//   t1-t2              vertices, manifold and boundary checks pass at every lambda
+//   homeomorphic       topology and tbp checks pass at the finest lambda
+//   deterministic      meshing twice gives identical output
+//   no-exception       nothing threw (a message names the exception)
+const std::vector<std::string>& fuzz_property_names();
+
+struct PropertyFailure {
+  std::string property;
+  std::string message;
+};
+
+struct FuzzOutcome {
+  GeneratorCase input;
+  std::vector<PropertyFailure> failures;  // empty when every property held
+  double seconds = 0;
+  long mesh_vertices = 0;  // at the finest lambda reached
+  bool ok() const { return failures.empty(); }
+  bool fails(const std::string& property) const;
+};
+
+FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options);
+
+// Greedy shrinking: moves parameters toward their defaults and the seed
+// toward 1, one change at a time, keeping a change when `property` still
+// fails; at most `max_runs` runs and about `max_seconds` (0 = no limit).
+// Returns the smallest failing case found.
+GeneratorCase shrink_case(const GeneratorCase& c, const std::string& property, const FuzzOptions& options,
+                          int max_runs = 24, double max_seconds = 0);
+
+// Writes DIR/STEM.psc.json (the input) and DIR/STEM.case.json (family, seed,
+// params, the reproduce command, a corpus/manifest.json "source" entry, the
+// failures, and `rc_params` when given). STEM defaults to
+// fuzz-PROPERTY-FAMILY-sSEED-HASH (HASH of the parameters). Returns the .psc.json path.
+std::string write_counterexample(const FuzzOutcome& outcome, const std::string& property, const std::string& dir,
+                                 const std::string& rc_params = "", const std::string& stem = "");
+
+// "delpsc generate ..." for RapidCheck's counterexample printout.
+void showValue(const GeneratorCase& c, std::ostream& os);
+
+std::vector<std::string> default_fuzz_families();
+ParamValues default_fuzz_caps();
+
+}  // namespace delpsc
