@@ -136,4 +136,27 @@ inline Psc book() {
   return face_psc(v, f, 0, "book");
 }
 
+// A torus (radii R, r) as one patch without boundary around one volume.
+inline Psc torus(double R = 1.0, double r = 0.35, int nu = 32, int nv = 16) {
+  Psc psc;
+  psc.name = "torus";
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      psc.vertices.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return ((i + nu) % nu) * nv + (j + nv) % nv; };
+  Patch p;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      // d/du x d/dv points outward.
+      p.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      p.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  p.volumes = {-1, 0};
+  psc.patches.push_back(p);
+  psc.volumes.push_back(Volume{"solid torus"});
+  return psc;
+}
+
 }  // namespace delpsc::testing

@@ -71,3 +71,13 @@ TEST(MesherInputs, SphereWithoutBoundary) {
   EXPECT_FALSE(r.mesh.tets.empty());
 }
 
+
+// A closed surface gets three seed balls; the mesher must seed it further
+// until Voronoi edges meet it (an empty patch mesh was the old failure).
+TEST(MesherInputs, TorusWithoutBoundary) {
+  const Psc psc = torus();
+  const MeshResult r = run(psc, 0.05, false);
+  expect_t1_t2(psc, r);
+  EXPECT_EQ(patch_euler(r.mesh, 0), 0);
+  EXPECT_FALSE(r.mesh.tets.empty());
+}
