@@ -18,7 +18,8 @@ namespace delpsc {
 namespace {
 
 // Before RapidCheck first reads its configuration: a ctest-sized budget.
-const bool kShortBudget = [] { return setenv("RC_PARAMS", "max_success=6 max_size=100", 0) == 0; }();
+// A fixed seed keeps ctest reproducible; RC_PARAMS in the environment wins.
+const bool kShortBudget = [] { return setenv("RC_PARAMS", "max_success=12 seed=3", 0) == 0; }();
 
 // Simplest first: shrinking the family index moves toward these.
 const std::vector<std::string> kFamilies = {"box", "wedge", "thin-slab", "sharp-corner", "book", "fan", "cone",
@@ -101,17 +102,17 @@ RC_GTEST_PROP(Fuzz, GeneratedInputsHoldTheirTruth, ()) {
   judge(*arbitrary_case(), o, {"generator-valid", "expected-on-input", "no-exception"}, first_failure);
 }
 
-// The mesher properties. DISABLED_ in the default ctest run because the
-// mesher does not hold them yet (see the counterexamples in corpus/fuzz/):
-// run them with --gtest_also_run_disabled_tests, or `delpsc fuzz` for a
-// campaign. Remove the prefix once they pass.
-RC_GTEST_PROP(Fuzz, DISABLED_MesherTerminatesWithT1AndT2, ()) {
+RC_GTEST_PROP(Fuzz, MesherTerminatesWithT1AndT2, ()) {
   static std::chrono::steady_clock::time_point first_failure;
   FuzzOptions o = quick_options();
   o.check_determinism = false;
   judge(*arbitrary_case(), o, {"generator-valid", "terminates", "t1-t2", "no-exception"}, first_failure);
 }
 
+// DISABLED_ in the default ctest run: at the short halving sequence ctest can
+// afford (lambda_rel 0.25, 0.125) the mesh is often not yet homeomorphic, as
+// the paper only promises for lambda small enough. Run it with
+// --gtest_also_run_disabled_tests, or `delpsc fuzz --halvings N` for a campaign.
 RC_GTEST_PROP(Fuzz, DISABLED_FinestLambdaIsHomeomorphicAndDeterministic, ()) {
   static std::chrono::steady_clock::time_point first_failure;
   judge(*arbitrary_case(), quick_options(), {"homeomorphic", "deterministic"}, first_failure);
