@@ -169,7 +169,8 @@ void write_html_report(const json& results, const json& comparison, const std::s
     h << ".</p>\n";
   }
   if (results.contains("fuzz"))
-    h << "<p>fuzzing: <code>" << esc(results["fuzz"].dump()) << "</code></p>\n";
+    h << "<h2>Fuzzing</h2><p>" << esc(str(results["fuzz"], "outcome")) << "</p><pre>"
+      << esc(str(results["fuzz"], "summary")) << "</pre>\n";
   h << "<table id=\"grid\"><tr><th>case</th><th>params</th><th>verdict</th><th>mesh</th>";
   for (const std::string& col : cols) h << "<th>" << esc(col) << "</th>";
   h << "<th>points</th><th>tets</th><th>mesh s</th></tr>\n";

@@ -147,14 +147,17 @@ json run_report(const ReportOptions& options) {
                     {"shard", std::to_string(options.shard[0]) + "/" + std::to_string(options.shard[1])}}},
                   {"cases", records}};
   if (options.fuzz_minutes > 0) {
-    const std::string fuzz_json = options.out_dir + "/fuzz.json";
+    // The campaign prints its figures (cases, cases per minute, failures by
+    // property, counterexample paths); the report keeps them as printed.
+    const std::string fuzz_dir = options.out_dir + "/fuzz";
     ChildLimits limits;
-    limits.seconds = options.fuzz_minutes * 60 + 120;
-    const ChildResult r = run_child({ctx.delpsc_binary, "fuzz", "--minutes", std::to_string(options.fuzz_minutes),
-                                     "--json", fuzz_json},
+    limits.seconds = options.fuzz_minutes * 60 + 300;
+    const ChildResult r = run_child({ctx.delpsc_binary, "fuzz", "--minutes", number_text(options.fuzz_minutes),
+                                     "--out", fuzz_dir},
                                     limits);
-    json fuzz = read_json_file(fuzz_json);
-    results["fuzz"] = fuzz.is_null() ? json{{"outcome", r.describe()}, {"stderr", r.err.substr(0, 1000)}} : fuzz;
+    results["fuzz"] = {{"outcome", r.describe()}, {"minutes", options.fuzz_minutes}, {"summary", r.out},
+                       {"counterexamples_dir", fuzz_dir}};
+    if (r.outcome != ChildResult::Outcome::Exited || r.exit_code > 1) results["fuzz"]["stderr"] = r.err.substr(0, 1000);
   }
   results["summary"] = verdict_summary(results["cases"]);
   write_results(results, options.out_dir, compare_results(results, previous_results(options.out_dir)));
