@@ -49,16 +49,14 @@ void tool_figures(const json& report, const ChildResult& child, double& seconds,
   seconds = child.seconds;
   peak_kb = static_cast<double>(child.peak_rss_kb);
   if (report.is_null()) return;
-  if (report.contains("seconds")) seconds = report["seconds"].get<double>();
+  // Peers' reports: {"seconds": s, "peak_rss_kb": kb}; DelPSC's run report:
+  // {"seconds": {"total": s, <phase>: s}, "peak_memory_mib": mib}. The
+  // meshing time excludes reading the input and writing the output.
+  const json& sec = report.value("seconds", json());
+  if (sec.is_number()) seconds = sec.get<double>();
+  if (sec.is_object() && sec.contains("total")) seconds = sec["total"].get<double>() - sec.value("output", 0.0);
   if (report.contains("peak_rss_kb") && report["peak_rss_kb"].get<double>() > 0) peak_kb = report["peak_rss_kb"];
-  // DelPSC's run report: phases and VmHWM.
-  if (report.contains("time")) {
-    double total = 0;
-    for (const auto& [phase, s] : report["time"].items())
-      if (s.is_number()) total += s.get<double>();
-    if (total > 0) seconds = total;
-  }
-  if (report.contains("peak_memory_kb")) peak_kb = report["peak_memory_kb"];
+  if (report.contains("peak_memory_mib")) peak_kb = report["peak_memory_mib"].get<double>() * 1024;
 }
 
 // Quality figures of one output, from the checker's quality details.
@@ -83,7 +81,8 @@ json quality_of(const json& verify, double rho) {
       }
       if (all > 0) q["fraction_over_rho"] = static_cast<double>(over) / all;
     }
-    for (const auto& [name, value] : check.value("figures", json::object()).items())
+    const json figures = check.value("figures", json::object());  // a named copy: items() must not outlive it
+    for (const auto& [name, value] : figures.items())
       if (name.find("hausdorff") != std::string::npos) q[name] = value;
   }
   return q;
