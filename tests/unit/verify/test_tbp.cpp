@@ -98,7 +98,9 @@ TEST(Tbp, VoronoiEdgeMeetingTwoPatchesFailsP2) {
   const auto all = verify_mesh(psc, good);
   for (const auto& chk : all.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
   for (const auto& row : all.find("topology")->details["elements"])
-    if (row["element"] == "volume:0") EXPECT_EQ(row["input_betti"], nlohmann::json::array({1, 0, 1, 0}));
+    if (row["element"] == "volume:0") {
+      EXPECT_EQ(row["input_betti"], nlohmann::json::array({1, 0, 1, 0}));
+    }
   VerifyOptions o;
   o.checks = {"tbp"};
   o.max_findings = 1000;
