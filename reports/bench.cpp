@@ -231,7 +231,7 @@ std::string bench_table(const json& bench) {
   t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
     << std::setw(9) << "verts" << std::setw(9) << "tets" << std::setw(9) << "time s" << std::setw(10) << "verts/s"
     << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "mindih" << std::setw(8) << ">rho"
-    << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
+    << std::setw(9) << "hausd" << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
   for (const json& r : bench["rows"]) {
     t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << r.value("lambda_rel", 0.0) << std::setw(16)
       << r.value("tool", "") << std::right << std::fixed;
@@ -246,7 +246,8 @@ std::string bench_table(const json& bench) {
       << r.value("vertices_per_second", 0.0) << std::setprecision(1) << std::setw(9)
       << r.value("peak_rss_kb", 0.0) / 1024 << std::setprecision(2) << std::setw(8) << r.value("kb_per_vertex", 0.0)
       << std::setprecision(1) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(3) << std::setw(8)
-      << q.value("fraction_over_rho", NAN) << std::setprecision(2) << std::setw(9) << ratio.value("time", NAN)
+      << q.value("fraction_over_rho", NAN) << std::setprecision(4) << std::setw(9) << q.value("max_hausdorff_rel", NAN)
+      << std::setprecision(2) << std::setw(9) << ratio.value("time", NAN)
       << std::setw(10) << ratio.value("vertices_per_second", NAN) << std::setw(9) << ratio.value("kb_per_vertex", NAN)
       << "  ";
     if (r.contains("verify") && r["verify"].is_object())

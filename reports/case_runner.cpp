@@ -191,7 +191,10 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
         for (size_t i = 0; i < check["findings"].size() && i < 20; ++i) first.push_back(check["findings"][i]);
         summary["findings"] = first;
       }
-      if (check.contains("details") && check.value("name", "") == "quality") summary["details"] = check["details"];
+      // Histograms (quality) and Betti numbers expected and found per element
+      // (topology) are what a reader of the report looks for.
+      const std::string name = check.value("name", "");
+      if (check.contains("details") && (name == "quality" || name == "topology")) summary["details"] = check["details"];
       checks[check.value("name", "?")] = summary;
     }
     if (v.contains("notes")) rec["verify"]["notes"] = v["notes"];

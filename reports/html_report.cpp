@@ -109,6 +109,14 @@ std::string case_page(const json& c) {
             << esc(f.value("simplex", json::array()).dump()) << "</td><td>" << esc(str(f, "message")) << "</td></tr>\n";
         h << "</table>\n";
       }
+      if (check.contains("details") && check["details"].contains("elements")) {
+        h << "<table><tr><th>element</th><th>expected (input)</th><th>found (mesh)</th></tr>\n";
+        for (const json& row : check["details"]["elements"]) {
+          h << "<tr><td>" << esc(str(row, "element")) << "</td><td><code>" << esc(row.value("input_betti", json()).dump())
+            << "</code></td><td><code>" << esc(row.value("mesh_betti", json()).dump()) << "</code></td></tr>\n";
+        }
+        h << "</table>\n";
+      }
       if (check.contains("details")) {
         for (const auto& [what, label] : std::map<std::string, std::string>{
                  {"dihedral_deg", "dihedral angle (deg)"}, {"radius_edge", "radius-edge ratio"},
