@@ -7,7 +7,7 @@
 #include <set>
 
 #include "fixtures.h"
-#include "mesh_checks.h"
+#include "mesher_test_helpers.h"
 #include "mesher/delpsc_mesher.h"
 #include "psc/errors.h"
 #include "psc/import_surface.h"
@@ -18,12 +18,6 @@ using namespace delpsc::testing;
 
 namespace {
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size() && i < 10; ++i) s += v[i] + "\n";
-  if (v.size() > 10) s += "... " + std::to_string(v.size()) + " in all\n";
-  return s;
-}
 
 double dist(const Point3& a, const Point3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
@@ -50,16 +44,6 @@ std::vector<std::string> check_balls(const StratifiedMesh& m) {
       }
     }
   return bad;
-}
-
-MeshResult run(const Psc& psc, double lambda_rel, bool surface_only) {
-  EXPECT_TRUE(validate(psc).ok()) << psc.name;
-  MeshParameters p;
-  p.lambda_rel = lambda_rel;
-  p.surface_only = surface_only;
-  p.max_vertices = 200000;
-  p.time_limit_s = 60;
-  return mesh_psc(psc, p);
 }
 
 void expect_surface_ok(const Psc& psc, const MeshResult& r) {

@@ -1,0 +1,44 @@
+// What the mesher's test files share: running DelPSC on a validated PSC with
+// test budgets, and asserting T1/T2 through mesh_checks.h.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "mesh_checks.h"
+#include "mesher/delpsc_mesher.h"
+#include "psc/validate.h"
+
+namespace delpsc::testing {
+
+// The first ten failures, one a line, and how many there were.
+inline std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size() && i < 10; ++i) s += v[i] + "\n";
+  if (v.size() > 10) s += "... " + std::to_string(v.size()) + " in all\n";
+  return s;
+}
+
+inline MeshResult run(const Psc& psc, double lambda_rel, bool surface_only) {
+  const ValidationResult vr = validate(psc);
+  EXPECT_TRUE(vr.ok()) << psc.name << ": " << (vr.violations.empty() ? "" : vr.violations[0].message);
+  MeshParameters p;
+  p.lambda_rel = lambda_rel;
+  p.surface_only = surface_only;
+  p.max_vertices = 400000;
+  p.time_limit_s = 120;
+  return mesh_psc(psc, p);
+}
+
+inline void expect_t1_t2(const Psc& psc, const MeshResult& r) {
+  EXPECT_EQ(r.status, MeshStatus::Ok) << r.message;
+  EXPECT_EQ(join(check_curves(psc, r.mesh)), "") << psc.name;
+  EXPECT_EQ(join(check_patches(psc, r.mesh)), "") << psc.name;
+  if (!r.mesh.tets.empty()) {
+    EXPECT_EQ(join(check_volumes(psc, r.mesh)), "") << psc.name;
+  }
+}
+
+}  // namespace delpsc::testing
