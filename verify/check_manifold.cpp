@@ -4,19 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "psc/geometry.h"
 #include "verify/context.h"
 #include "verify/simplices.h"
 #include "verify/surface_topology.h"
 
 namespace delpsc {
 namespace {
-
-double orient(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
 
 // Parity of the permutation taking `order` to `target` (same four values).
 int parity(std::array<int, 4> order, const std::array<int, 4>& target) {
@@ -169,7 +163,7 @@ void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
       continue;
     }
     tuses.push_back({k, t});
-    const double o = orient(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+    const double o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
     positive += o > 0;
     negative += o < 0;
   }
@@ -177,7 +171,7 @@ void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
   const int majority = positive >= negative ? 1 : -1;
   for (const auto& [k, t] : tuses) {
     const auto& v = m.tets[t].v;
-    const double o = orient(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+    const double o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
     if (o * majority < 0)
       add_finding(r, ctx, "inverted-tet", name, {v.begin(), v.end()},
                   "tetrahedron " + std::to_string(t) + " " + simplex_text(v) + " of " + name + " is inverted against the others");

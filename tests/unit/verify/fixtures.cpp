@@ -1,3 +1,4 @@
+#include "psc/geometry.h"
 #include "fixtures.h"
 
 #include <algorithm>
@@ -6,13 +7,6 @@
 
 namespace delpsc::testing {
 namespace {
-
-double orient(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-}
 
 }  // namespace
 
@@ -73,7 +67,7 @@ Case make_cube(int n) {
           std::array<int, 3> t2{g(i, j), g(i + 1, j + 1), g(i, j + 1)};
           for (auto* t : {&t1, &t2}) {
             // Outward: the center is behind the triangle.
-            if (orient(psc.vertices[(*t)[0]], psc.vertices[(*t)[1]], psc.vertices[(*t)[2]], center) > 0) std::swap((*t)[1], (*t)[2]);
+            if (orient3d(psc.vertices[(*t)[0]], psc.vertices[(*t)[1]], psc.vertices[(*t)[2]], center) > 0) std::swap((*t)[1], (*t)[2]);
             patch.triangles.push_back(*t);
           }
         }

@@ -1,0 +1,18 @@
+// Small floating-point geometry on Point3 shared by the modules (no CGAL:
+// where a decision must be exact, use CGAL's predicates instead).
+#pragma once
+
+#include "psc/psc.h"
+
+namespace delpsc {
+
+// Six times the signed volume of tetrahedron (a, b, c, d): positive when d
+// lies on the side of plane (a, b, c) that its right-hand normal points to.
+inline double orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double w[3] = {d[0] - a[0], d[1] - a[1], d[2] - a[2]};
+  return u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+}
+
+}  // namespace delpsc
