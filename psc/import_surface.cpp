@@ -209,10 +209,6 @@ Psc psc_from_triangles(const std::vector<Point3>& points_in, const std::vector<s
     if (angle_deg(in, out) > options.turn_deg) corner_set.insert(v);
   }
 
-  // Two patches meeting at a vertex off every curve: make it a corner, as a
-  // PSC lets patches meet only along curves and at corners.
-  // (Computed after the patches are known; see below.)
-
   Psc psc;
   std::set<std::uint64_t> walked;
   auto walk = [&](int start, int next) {
@@ -273,6 +269,8 @@ Psc psc_from_triangles(const std::vector<Point3>& points_in, const std::vector<s
   psc.patches.resize(np);
   for (int t = 0; t < nt; ++t) psc.patches[patch_of[t]].triangles.push_back(tris[t]);
 
+  // Two patches meeting at a vertex off every curve: make it a corner, as a
+  // PSC lets patches meet only along curves and at corners.
   std::set<int> on_curve;
   for (const Curve& c : psc.curves) on_curve.insert(c.vertices.begin(), c.vertices.end());
   std::map<int, std::set<int>> patches_at_vertex;

@@ -38,8 +38,7 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
   if (tool == "delpsc")
     return {bin, "mesh", input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
             "--report", report, "--time-limit", number_text(time_limit), "--quiet"};
-  const std::string peer = tool == "cgal" ? "cgal" : tool;
-  return {bin, "peer", peer, input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
+  return {bin, "peer", tool, input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
           "--report", report, "--time-limit", number_text(time_limit)};
 }
 
