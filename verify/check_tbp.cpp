@@ -2,22 +2,41 @@
 // of the weighted Voronoi diagram of the mesh's own vertices against the
 // piecewise-linear input, and "the mesh is the restricted Delaunay complex of
 // its vertices". The diagram is CGAL's Regular_triangulation_3 (Epick
-// predicates, robust orthocenters); crossings with the input come from the
-// AABB tree of InputGeometry (filtered predicates, double intersection points).
+// predicates, robust orthocenters).
 //
-// What is decided, per Voronoi face F of dimension k and element of dimension j:
+// The intersections are built as complexes from three kinds of crossing:
+//  b: an input edge crosses a Voronoi facet. Every input edge (of a patch
+//     triangle or a curve) is walked through the power diagram with exact
+//     signs (power_walk.cpp), so its cells and crossings are exact;
+//  c: a Voronoi edge crosses an input triangle (AABB tree, Epick's filtered
+//     exact do_intersect on the segment between the rounded orthocenters);
+//  and the Voronoi vertices (orthocenters) inside each volume (ray parity).
+// A Voronoi facet F meets an input triangle T in a segment whose two ends are
+// b or c crossings (F n T is convex); a piece whose ends do not come in a
+// pair (rounding, or a degenerate position) leaves what it touches undecided.
+//
+// Decided, per Voronoi face of dimension k and element of dimension j:
 //  (1,2) a Voronoi edge meets a patch at most once;
 //  (1,3) a Voronoi edge meets a volume in at most one segment;
 //  (2,1) a Voronoi facet meets a curve at most once;
-//  (2,2) a Voronoi facet meets a patch in at most one arc (counted by its
-//        endpoints on the facet's edges and on the patch's boundary curves);
-//  (3,1) a Voronoi cell meets a curve in at most one arc;
-//  (3,2) a Voronoi cell meets a patch in a region bounded by one loop;
+//  (2,2) a Voronoi facet meets a patch in one arc: the F n T segments form a
+//        connected graph without a cycle;
+//  (2,3) a Voronoi facet meets a volume in a disk: the boundary of F n V
+//        (pieces of F's edges inside V, and F n bd V) is one loop;
+//  (3,1) a Voronoi cell meets a curve in one arc (a closed curve inside one
+//        cell is a loop);
+//  (3,2) a Voronoi cell meets a patch in a disk: the 2-complex Vp n sigma
+//        (cells: input vertices in Vp, b and c crossings; input-edge pieces
+//        and F n T segments; T n Vp) is connected, has Euler characteristic
+//        1 and one boundary loop;
+//  (3,3) a Voronoi cell meets a volume in a 3-ball: the surface
+//        S = (Vp n bd V) u (bd Vp n V) is connected with Euler characteristic
+//        2 (a 2-sphere, which bounds a ball in R^3); chi(S) = chi(Vp n bd V)
+//        + chi(bd Vp n V) - chi(bd Vp n bd V), the middle term by
+//        inclusion-exclusion over Vp's facets (each a disk by (2,3)), edges
+//        and vertices inside V;
 //  P2    every face meets a unique lowest-dimensional element and otherwise
 //        only elements having it on their boundary.
-// Not decided (noted in the report): closed loops that meet no Voronoi edge
-// and no curve, a handle inside one cell (one loop, yet not a disk), and
-// (2,3), (3,3) beyond what their boundaries show.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -29,9 +48,11 @@
 #include <CGAL/Regular_triangulation_cell_base_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "verify/context.h"
+#include "verify/power_walk.h"
 #include "verify/simplices.h"
 
 namespace delpsc {
@@ -40,12 +61,13 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Gt = CGAL::Robust_weighted_circumcenter_filtered_traits_3<K>;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, Gt, CGAL::Regular_triangulation_vertex_base_3<Gt>>;
-using Cb = CGAL::Regular_triangulation_cell_base_3<Gt>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<int, Gt, CGAL::Regular_triangulation_cell_base_3<Gt>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Rt = CGAL::Regular_triangulation_3<Gt, Tds>;
 using WP = Rt::Weighted_point;
 using BP = Rt::Bare_point;
 using VH = Rt::Vertex_handle;
+using CH = Rt::Cell_handle;
 
 Point3 pl(const BP& p) { return {p.x(), p.y(), p.z()}; }
 
@@ -90,6 +112,28 @@ struct Tally {
   void add(int k, int j) { by_kj["violations_k" + std::to_string(k) + "_j" + std::to_string(j)]++; }
 };
 
+// Union-find over local ids gathered from arbitrary node ids.
+struct NodeGraph {
+  std::vector<int> nodes;
+  std::vector<std::array<int, 2>> arcs;
+  // Components among the nodes that arcs use.
+  int components() {
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    auto idx = [&](int n) { return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin()); };
+    UnionFind uf(static_cast<int>(nodes.size()));
+    for (const auto& a : arcs) uf.unite(idx(a[0]), idx(a[1]));
+    int k = 0;
+    for (size_t i = 0; i < nodes.size(); ++i) k += uf.find(static_cast<int>(i)) == static_cast<int>(i);
+    return k;
+  }
+  void add(int a, int b) {
+    nodes.push_back(a);
+    nodes.push_back(b);
+    arcs.push_back({a, b});
+  }
+};
+
 }  // namespace
 
 CheckResult check_tbp(const VerifyContext& ctx) { return run_tbp(ctx, nullptr); }
@@ -106,6 +150,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     return r;
   }
   const Closure closure(psc, ctx.inc);
+  const int nvol = static_cast<int>(psc.volumes.size());
   Tally tally;
 
   // The weighted Delaunay triangulation of every mesh point.
@@ -123,102 +168,214 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                 "the mesh's points span dimension " + std::to_string(rt.dimension()) + ": no Voronoi diagram to judge");
     return r;
   }
-  std::vector<char> present(m.points.size(), 0);
-  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) present[v->info()] = 1;
+  std::vector<VH> vh(m.points.size());
+  for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) vh[v->info()] = v;
   {
     std::vector<char> used(m.points.size(), 0);
     for (const auto& e : m.edges) for (int v : e.v) used[v] = 1;
     for (const auto& t : m.triangles) for (int v : t.v) used[v] = 1;
     for (const auto& t : m.tets) for (int v : t.v) used[v] = 1;
     for (size_t v = 0; v < used.size(); ++v)
-      if (used[v] && !present[v])
+      if (used[v] && vh[v] == VH())
         add_finding(r, ctx, "hidden-vertex", "mesh", {static_cast<int>(v)},
                     "vertex " + std::to_string(v) + " has an empty Voronoi cell (hidden by the weights of others)");
   }
 
-  // Voronoi vertices: the volume holding each finite cell's orthocenter.
-  std::map<Rt::Cell_handle, int> cell_volume;
+  // Cells (Voronoi vertices): an index each, the orthocenter and its volume.
+  int ncells = 0;
+  for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) c->info() = ncells++;
+  std::vector<int> cell_volume(ncells, -1);
+  std::vector<Point3> ortho(ncells, Point3{0, 0, 0});
   std::map<std::array<int, 4>, int> restricted_tets;  // sorted tet -> volume
   for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
-    const int vol = psc.volumes.empty() ? -1 : g.volume_containing(pl(rt.dual(c)));
-    cell_volume[c] = vol;
+    ortho[c->info()] = pl(rt.dual(c));
+    const int vol = nvol == 0 ? -1 : g.volume_containing(ortho[c->info()]);
+    cell_volume[c->info()] = vol;
     if (vol >= 0)
       restricted_tets[sorted_key(std::array<int, 4>{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
                                                      c->vertex(3)->info()})] = vol;
   }
-  auto volume_of_cell = [&](Rt::Cell_handle c) {
-    if (rt.is_infinite(c)) return -1;
-    return cell_volume.at(c);
+
+  // The input as a complex: triangles (global ids), edges (with the
+  // triangles using them; curve edges too), vertices.
+  std::vector<int> tri_offset(psc.patches.size() + 1, 0);
+  for (size_t p = 0; p < psc.patches.size(); ++p)
+    tri_offset[p + 1] = tri_offset[p] + static_cast<int>(psc.patches[p].triangles.size());
+  const int ntris = tri_offset.back();
+  std::vector<int> tri_patch(ntris);
+  std::vector<std::array<int, 3>> tri_verts(ntris);
+  std::vector<char> tri_proper(ntris, 0);
+  std::vector<std::pair<std::array<int, 2>, int>> edge_items;
+  for (size_t p = 0; p < psc.patches.size(); ++p)
+    for (size_t i = 0; i < psc.patches[p].triangles.size(); ++i) {
+      const int t = tri_offset[p] + static_cast<int>(i);
+      const auto& tv = psc.patches[p].triangles[i];
+      tri_patch[t] = static_cast<int>(p);
+      tri_verts[t] = tv;
+      auto P = [&](int k) { const auto& x = psc.vertices[tv[k]]; return K::Point_3(x[0], x[1], x[2]); };
+      tri_proper[t] = !CGAL::collinear(P(0), P(1), P(2));
+      if (!tri_proper[t]) continue;  // the AABB tree leaves it out too
+      for (int k = 0; k < 3; ++k) edge_items.push_back({edge_key(tv[k], tv[(k + 1) % 3]), t});
+    }
+  for (const Curve& curve : psc.curves) {
+    const int n = static_cast<int>(curve.vertices.size());
+    for (int s = 0; s < curve.edge_count(); ++s)
+      edge_items.push_back({edge_key(curve.vertices[s], curve.vertices[(s + 1) % n]), -1});
+  }
+  const KeyGroups<2> edges = group_keys(std::move(edge_items));
+  const int nedges = static_cast<int>(edges.keys.size());
+  std::vector<std::vector<int>> edge_tris(nedges);
+  for (int e = 0; e < nedges; ++e)
+    for (int t : edges.owners[e])
+      if (t >= 0) edge_tris[e].push_back(t);
+  auto find_edge = [&](int a, int b) {
+    const auto k = edge_key(a, b);
+    return static_cast<int>(std::lower_bound(edges.keys.begin(), edges.keys.end(), k) - edges.keys.begin());
   };
+  const int npv = static_cast<int>(psc.vertices.size());
 
-  // Boundary graph of each Vp ∩ sigma, for (3,2): nodes are the crossings
-  // of Voronoi edges with patches, of curves with Voronoi facets, corners and
-  // closed curves' starting points; arcs join them along facets and curves.
-  int next_node = static_cast<int>(psc.corners.size());  // corner k is node k
-  std::vector<Point3> node_pos;                           // where each node lies
-  for (int k : psc.corners) node_pos.push_back(psc.vertices[k]);
-  std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_hit_nodes;  // -> (patch, node)
-  std::map<std::pair<std::array<int, 2>, int>, std::vector<int>> crossing_nodes;  // ((u,v), curve) -> nodes
-  struct Run { int curve, owner, from, to; };
-  std::vector<Run> curve_runs;
+  // The cell of every input vertex used by an edge (exact power comparisons).
+  std::vector<VH> vcell(npv);
+  {
+    CH hint;
+    for (int e = 0; e < nedges; ++e)
+      for (int v : edges.keys[e])
+        if (vcell[v] == VH()) {
+          const Point3& x = psc.vertices[v];
+          vcell[v] = rt.nearest_power_vertex(BP(x[0], x[1], x[2]), hint);
+          hint = vcell[v]->cell();
+        }
+  }
 
-  // Voronoi edges: crossings with patches, per Delaunay triangle.
-  std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_patch_hits;  // -> (patch, count)
+  // b crossings: walk every input edge from its lower to its higher vertex.
+  // walk_cells[walk_off[e] .. walk_off[e+1]) are the mesh vertices whose
+  // cells it visits; crossing k (between cells k and k+1) is b-node
+  // bnode_first[e] + k.
+  std::vector<int> walk_off(nedges + 1, 0), walk_cells;
+  int walk_ties = 0, walk_stalls = 0;
+  {
+    std::vector<VH> adj;
+    std::vector<PowerSite> sites;
+    auto site = [](VH v) {
+      const auto& p = v->point();
+      return PowerSite{p.point().x(), p.point().y(), p.point().z(), p.weight()};
+    };
+    for (int e = 0; e < nedges; ++e) {
+      const Point3& a = psc.vertices[edges.keys[e][0]];
+      const Point3& b = psc.vertices[edges.keys[e][1]];
+      VH cur = vcell[edges.keys[e][0]];
+      walk_cells.push_back(cur->info());
+      for (int guard = 0;; ++guard) {
+        if (guard > 100000) {
+          ++walk_stalls;
+          break;
+        }
+        adj.clear();
+        rt.finite_adjacent_vertices(cur, std::back_inserter(adj));
+        sites.clear();
+        for (VH u : adj) sites.push_back(site(u));
+        const int next = power_walk_step(site(cur), sites, a, b, &walk_ties);
+        if (next < 0) break;
+        cur = adj[next];
+        walk_cells.push_back(cur->info());
+      }
+      walk_off[e + 1] = static_cast<int>(walk_cells.size());
+    }
+  }
+  // Node ids: input vertex v is v; b-nodes follow, then c-nodes, then Voronoi vertices.
+  std::vector<int> bnode_first(nedges + 1, npv);
+  for (int e = 0; e < nedges; ++e) bnode_first[e + 1] = bnode_first[e] + (walk_off[e + 1] - walk_off[e] - 1);
+  const int cnode_base = bnode_first[nedges];
+
+  // c crossings: Voronoi edges (one per finite Delaunay triangle) against
+  // the input triangles; (1,2), (1,3) and P2 of the edge, restricted triangles.
+  struct VFacet {
+    std::array<int, 3> key;
+    int c0, c1;  // cell indices at its ends (c0 finite; c1 the infinite cell for a ray)
+    std::vector<std::pair<int, double>> hits;  // (global triangle, t from c0), by t
+    int cnode_first;
+  };
+  std::vector<VFacet> vfacets;
+  std::vector<int> facet_of(static_cast<size_t>(ncells) * 4, -1);  // (cell, i) -> vfacet
   std::vector<std::set<std::array<int, 3>>> restricted_tris(psc.patches.size());
-  long edges_checked = 0;
+  std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_patch_hits;  // -> (patch, count)
+  int next_cnode = cnode_base;
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f) {
-    const auto c = f->first;
-    const int i = f->second;
-    std::array<int, 3> key{};
+    CH c = f->first;
+    int i = f->second;
+    if (rt.is_infinite(c)) {
+      const CH nb = c->neighbor(i);
+      i = nb->index(c);
+      c = nb;
+    }
+    const CH nb = c->neighbor(i);
+    VFacet vf;
     for (int j = 0, k = 0; j < 4; ++j)
-      if (j != i) key[k++] = c->vertex(j)->info();
-    key = sorted_key(key);
-    const CGAL::Object d = rt.dual(*f);
-    std::vector<PatchHit> hits;
-    if (const K::Segment_3* s = CGAL::object_cast<K::Segment_3>(&d)) {
-      hits = g.segment_hits(pl(s->source()), pl(s->target()));
-    } else if (const K::Ray_3* ray = CGAL::object_cast<K::Ray_3>(&d)) {
-      const auto dir = ray->to_vector();
-      hits = g.ray_hits(pl(ray->source()), {dir.x(), dir.y(), dir.z()});
+      if (j != i) vf.key[k++] = c->vertex(j)->info();
+    vf.key = sorted_key(vf.key);
+    vf.c0 = c->info();
+    vf.c1 = nb->info();
+    double scale = 1;
+    std::vector<TriangleHit> th;
+    if (!rt.is_infinite(nb)) {
+      const Point3 &a = ortho[vf.c0], &b = ortho[vf.c1];
+      scale = std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+      th = g.segment_triangle_hits(a, b);
+    } else {
+      const CGAL::Object d = rt.dual(Rt::Facet(c, i));
+      if (const K::Ray_3* ray = CGAL::object_cast<K::Ray_3>(&d)) {
+        const auto dir = ray->to_vector();
+        th = g.ray_triangle_hits(ortho[vf.c0], {dir.x(), dir.y(), dir.z()});
+      }
     }
-    ++edges_checked;
-    std::map<int, int> per_patch;
-    for (const auto& h : hits) {
-      per_patch[h.patch]++;
-      facet_hit_nodes[key].push_back({h.patch, next_node++});
-      node_pos.push_back(h.x);
+    vf.cnode_first = next_cnode;
+    for (const auto& h : th) vf.hits.push_back({tri_offset[h.patch] + h.triangle, h.t});
+    next_cnode += static_cast<int>(vf.hits.size());
+    const int id = static_cast<int>(vfacets.size());
+    facet_of[static_cast<size_t>(c->info()) * 4 + i] = id;
+    facet_of[static_cast<size_t>(nb->info()) * 4 + nb->index(c)] = id;
+
+    // Crossings per patch, merged where the edge passes through a shared triangle edge or vertex.
+    std::map<int, std::vector<double>> per_patch_t;
+    for (const auto& h : th) per_patch_t[h.patch].push_back(h.t);
+    const double merge = 1e-12 * g.diagonal() / (scale > 0 ? scale : 1);
+    std::map<int, std::vector<double>> merged;
+    for (auto& [p, ts] : per_patch_t) {
+      std::sort(ts.begin(), ts.end());
+      for (double t : ts)
+        if (merged[p].empty() || t - merged[p].back() > merge) merged[p].push_back(t);
     }
+    const auto& key = vf.key;
     std::vector<Elem> met;
-    for (const auto& [p, n] : per_patch) {
+    for (const auto& [p, ts] : merged) {
       restricted_tris[p].insert(key);
       met.push_back({2, p});
-      if (n > 1) {
+      facet_patch_hits[key].push_back({p, static_cast<int>(ts.size())});
+      if (ts.size() > 1) {
         tally.add(1, 2);
         add_finding(r, ctx, "edge-meets-patch-more-than-once", patch_name(p), {key.begin(), key.end()},
                     "the Voronoi edge dual to triangle " + simplex_text(key) + " meets " + patch_name(p) + " " +
-                        std::to_string(n) + " times");
+                        std::to_string(ts.size()) + " times");
       }
     }
-    if (!per_patch.empty()) facet_patch_hits[key] = {per_patch.begin(), per_patch.end()};
     // (1,3): pieces of the edge inside each volume, from its ends and its boundary crossings.
-    const Rt::Cell_handle nb = c->neighbor(i);
-    const int end_a = volume_of_cell(c), end_b = volume_of_cell(nb);
-    for (size_t v = 0; v < psc.volumes.size(); ++v) {
+    const int end_a = cell_volume[vf.c0], end_b = cell_volume[vf.c1];
+    for (int v = 0; v < nvol; ++v) {
       std::vector<double> ts;
-      for (const auto& h : hits) {
-        const auto& sides = psc.patches[h.patch].volumes;
-        if ((sides[0] == static_cast<int>(v)) != (sides[1] == static_cast<int>(v))) ts.push_back(h.t);
+      for (const auto& [p, pts] : merged) {
+        const auto& sides = psc.patches[p].volumes;
+        if ((sides[0] == v) != (sides[1] == v)) ts.insert(ts.end(), pts.begin(), pts.end());
       }
       std::sort(ts.begin(), ts.end());
-      ts.erase(std::unique(ts.begin(), ts.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), ts.end());
-      const int ends = (end_a == static_cast<int>(v)) + (end_b == static_cast<int>(v));
+      ts.erase(std::unique(ts.begin(), ts.end(), [&](double a, double b) { return std::abs(a - b) <= merge; }), ts.end());
+      const int ends = (end_a == v) + (end_b == v);
       const int pieces = (ends + static_cast<int>(ts.size()) + 1) / 2;
-      if (pieces > 0) met.push_back({3, static_cast<int>(v)});
+      if (pieces > 0) met.push_back({3, v});
       if (pieces > 1) {
         tally.add(1, 3);
-        add_finding(r, ctx, "edge-meets-volume-in-several-pieces", volume_name(static_cast<int>(v)), {key.begin(), key.end()},
-                    "the Voronoi edge dual to triangle " + simplex_text(key) + " meets " + volume_name(static_cast<int>(v)) +
-                        " in " + std::to_string(pieces) + " pieces");
+        add_finding(r, ctx, "edge-meets-volume-in-several-pieces", volume_name(v), {key.begin(), key.end()},
+                    "the Voronoi edge dual to triangle " + simplex_text(key) + " meets " + volume_name(v) + " in " +
+                        std::to_string(pieces) + " pieces");
       }
     }
     // P2 for the edge: at most one patch, and volumes only next to it.
@@ -236,72 +393,176 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                         ": no unique lowest element incident to the others (P2)");
       }
     }
+    vfacets.push_back(std::move(vf));
+  }
+  const long edges_checked = static_cast<long>(vfacets.size());
+  auto vnode = [&](int cell) { return next_cnode + cell; };
+
+  // Segments F n T: (Delaunay edge, triangle) with the crossings at its ends.
+  struct Seg {
+    int p, q, t;
+    int n0 = -1, n1 = -1;
+    bool ok = false;
+  };
+  std::vector<Seg> segs;
+  {
+    std::vector<std::pair<std::array<int, 3>, int>> items;  // ((p, q, T), node)
+    for (int e = 0; e < nedges; ++e)
+      for (int k = walk_off[e]; k + 1 < walk_off[e + 1]; ++k) {
+        const auto pq = edge_key(walk_cells[k], walk_cells[k + 1]);
+        const int node = bnode_first[e] + (k - walk_off[e]);
+        for (int t : edge_tris[e]) items.push_back({{pq[0], pq[1], t}, node});
+      }
+    for (const auto& vf : vfacets)
+      for (size_t h = 0; h < vf.hits.size(); ++h) {
+        const int node = vf.cnode_first + static_cast<int>(h);
+        const int t = vf.hits[h].first;
+        const auto& k = vf.key;
+        items.push_back({{k[0], k[1], t}, node});
+        items.push_back({{k[0], k[2], t}, node});
+        items.push_back({{k[1], k[2], t}, node});
+      }
+    const auto groups = group_keys(std::move(items));
+    for (size_t i = 0; i < groups.keys.size(); ++i) {
+      Seg s{groups.keys[i][0], groups.keys[i][1], groups.keys[i][2]};
+      s.ok = groups.owners[i].size() == 2;
+      s.n0 = groups.owners[i][0];
+      s.n1 = groups.owners[i].size() > 1 ? groups.owners[i][1] : -1;
+      segs.push_back(s);
+    }
+  }
+  auto segs_of_edge = [&](int p, int q) {
+    const auto k = edge_key(p, q);
+    auto lo = std::lower_bound(segs.begin(), segs.end(), k, [](const Seg& s, const std::array<int, 2>& x) {
+      return s.p != x[0] ? s.p < x[0] : s.q < x[1];
+    });
+    auto hi = lo;
+    while (hi != segs.end() && hi->p == k[0] && hi->q == k[1]) ++hi;
+    return std::make_pair(lo, hi);
+  };
+
+  // What each Voronoi cell meets: triangles, edge pieces (edge, position in
+  // its walk), c-nodes (triangle, node), segments.
+  const int npts = static_cast<int>(m.points.size());
+  std::vector<std::vector<int>> cell_tris(npts), cell_segs(npts);
+  std::vector<std::vector<std::pair<int, int>>> cell_edges(npts), cell_cnodes(npts);
+  for (int e = 0; e < nedges; ++e)
+    for (int k = walk_off[e]; k < walk_off[e + 1]; ++k) {
+      const int p = walk_cells[k];
+      cell_edges[p].push_back({e, k - walk_off[e]});
+      for (int t : edge_tris[e]) cell_tris[p].push_back(t);
+    }
+  for (const auto& vf : vfacets)
+    for (size_t h = 0; h < vf.hits.size(); ++h)
+      for (int p : vf.key) {
+        cell_tris[p].push_back(vf.hits[h].first);
+        cell_cnodes[p].push_back({vf.hits[h].first, vf.cnode_first + static_cast<int>(h)});
+      }
+  for (size_t s = 0; s < segs.size(); ++s) {
+    cell_segs[segs[s].p].push_back(static_cast<int>(s));
+    cell_segs[segs[s].q].push_back(static_cast<int>(s));
+  }
+  for (auto& v : cell_tris) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
   }
 
-  // Curves: walk each polyline through the power diagram, cell to cell.
+  // Vp n (a set of input triangles) as a 2-complex.
+  struct Piece {
+    std::vector<int> tris;  // sorted
+    int nv = 0, ne = 0, nb = 0, nc = 0, nseg = 0, components = 0, loops = 0;
+    bool ok = true;
+    std::vector<std::array<int, 2>> unions;  // local triangle pairs joined through an edge or vertex
+    int chi() const { return nv + nb + nc - ne - nseg + static_cast<int>(tris.size()); }
+  };
+  auto piece = [&](int p, const auto& in_group) {
+    Piece pc;
+    for (int t : cell_tris[p])
+      if (in_group(t)) pc.tris.push_back(t);
+    if (pc.tris.empty()) return pc;
+    auto local = [&](int t) { return static_cast<int>(std::lower_bound(pc.tris.begin(), pc.tris.end(), t) - pc.tris.begin()); };
+    NodeGraph boundary;
+    std::vector<int> verts;
+    for (const auto& [e, k] : cell_edges[p]) {
+      int first = -1, d = 0;
+      for (int t : edge_tris[e])
+        if (in_group(t)) {
+          ++d;
+          if (first < 0) first = t;
+          else pc.unions.push_back({local(first), local(t)});
+        }
+      if (d == 0) continue;
+      ++pc.ne;
+      const int last = walk_off[e + 1] - walk_off[e] - 1;
+      pc.nb += (k > 0) + (k < last);
+      if (k == 0) verts.push_back(edges.keys[e][0]);
+      if (k == last) verts.push_back(edges.keys[e][1]);
+      if (d == 1)
+        boundary.add(k == 0 ? edges.keys[e][0] : bnode_first[e] + k - 1, k == last ? edges.keys[e][1] : bnode_first[e] + k);
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    pc.nv = static_cast<int>(verts.size());
+    {
+      std::vector<std::pair<int, int>> at;  // (input vertex in Vp, local triangle)
+      for (size_t i = 0; i < pc.tris.size(); ++i)
+        for (int v : tri_verts[pc.tris[i]])
+          if (vcell[v]->info() == p) at.push_back({v, static_cast<int>(i)});
+      std::sort(at.begin(), at.end());
+      for (size_t i = 1; i < at.size(); ++i)
+        if (at[i].first == at[i - 1].first) pc.unions.push_back({at[i - 1].second, at[i].second});
+    }
+    for (const auto& [t, node] : cell_cnodes[p]) pc.nc += in_group(t) ? 1 : 0;
+    for (int s : cell_segs[p])
+      if (in_group(segs[s].t)) {
+        ++pc.nseg;
+        if (!segs[s].ok) pc.ok = false;
+        else boundary.add(segs[s].n0, segs[s].n1);
+      }
+    UnionFind uf(static_cast<int>(pc.tris.size()));
+    for (const auto& u : pc.unions) uf.unite(u[0], u[1]);
+    for (size_t i = 0; i < pc.tris.size(); ++i) pc.components += uf.find(static_cast<int>(i)) == static_cast<int>(i);
+    pc.loops = boundary.components();
+    return pc;
+  };
+  auto on_boundary_of = [&](int t, int v) {
+    const auto& sides = psc.patches[tri_patch[t]].volumes;
+    return (sides[0] == v) != (sides[1] == v);
+  };
+
+  // Curves: their cells along the polyline (from the edge walks), (2,1), (3,1).
   std::map<std::pair<std::array<int, 2>, int>, int> facet_curve_crossings;  // ((u,v), curve) -> count
   std::vector<std::set<std::array<int, 2>>> restricted_edges(psc.curves.size());
   std::map<int, std::set<int>> cell_curves;  // vertex -> curves its cell meets
-  auto power = [](VH v, const Point3& x) {
-    const auto& p = v->point().point();
-    const double dx = x[0] - p.x(), dy = x[1] - p.y(), dz = x[2] - p.z();
-    return dx * dx + dy * dy + dz * dz - v->point().weight();
-  };
-  int walk_stalls = 0;
   for (size_t c = 0; c < psc.curves.size(); ++c) {
     const Curve& curve = psc.curves[c];
     const int n = static_cast<int>(curve.vertices.size());
     if (n == 0) continue;
-    const Point3& start = psc.vertices[curve.vertices[0]];
-    VH cur = rt.nearest_power_vertex(BP(start[0], start[1], start[2]));
-    std::vector<int> seq{cur->info()};
-    const auto ends = ctx.inc.curve_corners[c];
-    const bool open = !curve.closed && ends[0] >= 0;
-    const int start_node = open ? ends[0] : next_node++;
-    if (!open) node_pos.push_back(start);
-    const int end_node = open ? ends[1] : start_node;
-    int run_from = start_node;
+    std::vector<int> seq;
+    if (curve.edge_count() <= 0) seq.push_back(vcell[curve.vertices[0]] == VH() ? -1 : vcell[curve.vertices[0]]->info());
     for (int s = 0; s < curve.edge_count(); ++s) {
-      const Point3& a = psc.vertices[curve.vertices[s]];
-      const Point3& b = psc.vertices[curve.vertices[(s + 1) % n]];
-      double t = 0;
-      for (int guard = 0;; ++guard) {
-        if (guard > 100000) {
-          ++walk_stalls;
-          break;
-        }
-        std::vector<VH> adj;
-        rt.finite_adjacent_vertices(cur, std::back_inserter(adj));
-        VH next;
-        double best = 1.0;
-        for (VH u : adj) {
-          // The power difference is affine along the segment: A + B t.
-          const double A = power(u, a) - power(cur, a);
-          const double B = (power(u, b) - power(cur, b)) - A;
-          if (B >= 0) continue;
-          const double ts = -A / B;
-          if (ts > t && ts < best) best = ts, next = u;
-        }
-        if (next == VH()) break;
-        const auto key = edge_key(cur->info(), next->info());
-        facet_curve_crossings[{key, static_cast<int>(c)}]++;
-        const int node = next_node++;
-        node_pos.push_back({a[0] + best * (b[0] - a[0]), a[1] + best * (b[1] - a[1]), a[2] + best * (b[2] - a[2])});
-        crossing_nodes[{key, static_cast<int>(c)}].push_back(node);
-        curve_runs.push_back({static_cast<int>(c), cur->info(), run_from, node});
-        run_from = node;
-        restricted_edges[c].insert(key);
-        cur = next;
-        t = best;
-        seq.push_back(cur->info());
-      }
+      const int u = curve.vertices[s], w = curve.vertices[(s + 1) % n];
+      const int e = find_edge(u, w);
+      std::vector<int> part(walk_cells.begin() + walk_off[e], walk_cells.begin() + walk_off[e + 1]);
+      if (u > w) std::reverse(part.begin(), part.end());
+      for (int x : part)
+        if (seq.empty() || seq.back() != x) seq.push_back(x);
     }
-    curve_runs.push_back({static_cast<int>(c), cur->info(), run_from, end_node});
+    if (!seq.empty() && seq[0] < 0) continue;
+    for (size_t i = 1; i < seq.size(); ++i) {
+      const auto key = edge_key(seq[i - 1], seq[i]);
+      facet_curve_crossings[{key, static_cast<int>(c)}]++;
+      restricted_edges[c].insert(key);
+    }
     // Runs of each owner along the curve: the arcs of its cell on the curve.
-    std::vector<int> runs;
-    for (size_t i = 0; i < seq.size(); ++i)
-      if (i == 0 || seq[i] != seq[i - 1]) runs.push_back(seq[i]);
+    std::vector<int> runs = seq;
     if (curve.closed && runs.size() > 1 && runs.front() == runs.back()) runs.pop_back();
+    if (curve.closed && runs.size() == 1) {
+      tally.add(3, 1);
+      add_finding(r, ctx, "cell-meets-curve-in-a-loop", curve_name(static_cast<int>(c)), {runs[0]},
+                  "the Voronoi cell of vertex " + std::to_string(runs[0]) + " holds all of the closed " +
+                      curve_name(static_cast<int>(c)) + ": a loop, not an arc");
+    }
     std::map<int, int> arcs;
     for (int v : runs) arcs[v]++;
     for (const auto& [v, k] : arcs) {
@@ -321,141 +582,278 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                   "the Voronoi facet dual to edge " + simplex_text(kc.first) + " meets " + curve_name(kc.second) + " " +
                       std::to_string(k) + " times");
     }
-
-  // Voronoi facets: arcs on patches (by endpoints) and P2.
-  struct LoopGraph {
-    std::vector<int> nodes;
-    std::vector<std::array<int, 2>> arcs;
-  };
-  std::map<std::pair<int, int>, LoopGraph> loop_graphs;  // (vertex, patch)
   std::map<std::array<int, 2>, std::vector<int>> edge_curves;
   for (const auto& [kc, k] : facet_curve_crossings) edge_curves[kc.first].push_back(kc.second);
+
+  // Pieces of each Voronoi edge inside each volume, as arcs between nodes
+  // (Voronoi vertices and c-nodes on the volume's boundary).
+  struct EdgeInVolume {
+    int volume;
+    bool ok;
+    std::vector<std::array<int, 2>> arcs;
+  };
+  std::vector<std::vector<EdgeInVolume>> facet_volumes(vfacets.size());
+  for (size_t f = 0; f < vfacets.size(); ++f) {
+    const auto& vf = vfacets[f];
+    for (int v = 0; v < nvol; ++v) {
+      const bool a_in = cell_volume[vf.c0] == v, b_in = cell_volume[vf.c1] == v;
+      bool any = a_in || b_in;
+      for (const auto& h : vf.hits) any = any || on_boundary_of(h.first, v);
+      if (!any) continue;
+      EdgeInVolume ev{v, true, {}};
+      bool inside = a_in;
+      int prev = vnode(vf.c0);
+      for (size_t h = 0; h < vf.hits.size(); ++h) {
+        if (!on_boundary_of(vf.hits[h].first, v)) continue;
+        const int node = vf.cnode_first + static_cast<int>(h);
+        if (inside) ev.arcs.push_back({prev, node});
+        inside = !inside;
+        prev = node;
+      }
+      if (inside != b_in) ev.ok = false;  // rounding or a degenerate position: the ends disagree with the crossings
+      if (inside && b_in) ev.arcs.push_back({prev, vnode(vf.c1)});
+      facet_volumes[f].push_back(std::move(ev));
+    }
+  }
+  auto edge_in_volume = [&](int f, int v) -> const EdgeInVolume* {
+    for (const auto& ev : facet_volumes[f])
+      if (ev.volume == v) return &ev;
+    return nullptr;
+  };
+
+  // Per Voronoi cell: (2,2), (2,3) and P2 of its facets (each reported from
+  // its lower vertex), then (3,2), (3,3) and P2 of the cell.
+  int undecided_22 = 0, undecided_23 = 0, undecided_32 = 0, undecided_33 = 0;
   long facets_checked = 0;
-  for (auto e = rt.finite_edges_begin(); e != rt.finite_edges_end(); ++e) {
-    const auto key = edge_key(e->first->vertex(e->second)->info(), e->first->vertex(e->third)->info());
-    std::map<int, int> endpoints;  // patch -> arc endpoints on this facet
-    std::map<int, std::vector<int>> endpoint_nodes;  // patch -> those endpoints' nodes
-    std::set<int> vols;
-    auto fc = rt.incident_facets(*e), done = fc;
-    do {
-      if (!rt.is_infinite(*fc)) {
-        std::array<int, 3> fk{};
-        for (int j = 0, k = 0; j < 4; ++j)
-          if (j != fc->second) fk[k++] = fc->first->vertex(j)->info();
-        const auto it = facet_patch_hits.find(sorted_key(fk));
-        if (it != facet_patch_hits.end())
-          for (const auto& [p, cnt] : it->second) endpoints[p] += cnt;
-        const auto hn = facet_hit_nodes.find(sorted_key(fk));
-        if (hn != facet_hit_nodes.end())
-          for (const auto& [p, node] : hn->second) endpoint_nodes[p].push_back(node);
-      }
-      const int cv = volume_of_cell(fc->first);
-      if (cv >= 0) vols.insert(cv);
-      ++fc;
-    } while (fc != done);
-    std::vector<Elem> met;
-    const auto ec = edge_curves.find(key);
-    if (ec != edge_curves.end())
-      for (int c : ec->second) {
-        met.push_back({1, c});
-        for (int p : ctx.inc.curve_patches[c])
-          if (Closure::has(ctx.inc.patch_curves[p], c)) {
-            endpoints[p] += facet_curve_crossings[{key, c}];
-            for (int node : crossing_nodes[{key, c}]) endpoint_nodes[p].push_back(node);
+  std::map<int, std::vector<Elem>> cell_met;
+  for (size_t k = 0; k < psc.corners.size(); ++k)
+    if (vcell[psc.corners[k]] != VH()) cell_met[vcell[psc.corners[k]]->info()].push_back({0, static_cast<int>(k)});
+    else {
+      const Point3& q = psc.vertices[psc.corners[k]];
+      cell_met[rt.nearest_power_vertex(BP(q[0], q[1], q[2]))->info()].push_back({0, static_cast<int>(k)});
+    }
+  for (int p = 0; p < npts; ++p) {
+    if (vh[p] == VH()) continue;
+    std::vector<Rt::Edge> inc_edges;
+    rt.finite_incident_edges(vh[p], std::back_inserter(inc_edges));
+    std::vector<Rt::Facet> inc_facets;
+    rt.finite_incident_facets(vh[p], std::back_inserter(inc_facets));
+    std::vector<CH> inc_cells;
+    rt.finite_incident_cells(vh[p], std::back_inserter(inc_cells));
+    // Facets of Vp by the other vertex q; per volume: nonempty, one loop, decided.
+    std::vector<int> qs;
+    for (const auto& e : inc_edges) {
+      const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
+      qs.push_back(a == p ? b : a);
+    }
+    std::sort(qs.begin(), qs.end());
+    struct FacetVol {
+      bool met = false, disk = true, ok = true;
+    };
+    std::vector<std::vector<FacetVol>> fvol(qs.size(), std::vector<FacetVol>(nvol));
+    for (const auto& e : inc_edges) {
+      const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
+      const int q = a == p ? b : a;
+      const int qi = static_cast<int>(std::lower_bound(qs.begin(), qs.end(), q) - qs.begin());
+      const auto key = edge_key(p, q);
+      const bool report = p < q;
+      const auto [slo, shi] = segs_of_edge(p, q);
+      // The Voronoi edges around the facet.
+      std::vector<int> around;
+      auto fc = rt.incident_facets(e), done = fc;
+      do {
+        if (!rt.is_infinite(*fc)) around.push_back(facet_of[static_cast<size_t>(fc->first->info()) * 4 + fc->second]);
+        ++fc;
+      } while (fc != done);
+      if (report) ++facets_checked;
+      // (2,2): the segments on each patch form one path.
+      std::vector<Elem> met;
+      if (report) {
+        std::map<int, std::vector<const Seg*>> by_patch;
+        for (auto s = slo; s != shi; ++s) by_patch[tri_patch[s->t]].push_back(&*s);
+        for (const auto& [pa, ss] : by_patch) {
+          met.push_back({2, pa});
+          bool ok = true;
+          NodeGraph gr;
+          for (const Seg* s : ss)
+            if (!s->ok) ok = false;
+            else gr.add(s->n0, s->n1);
+          if (!ok) {
+            ++undecided_22;
+            continue;
           }
-      }
-    ++facets_checked;
-    // The facet's arcs on each patch bound the cells of both its vertices.
-    for (const auto& [p, nodes] : endpoint_nodes)
-      for (int owner : key) {
-        auto& gr = loop_graphs[{owner, p}];
-        gr.nodes.insert(gr.nodes.end(), nodes.begin(), nodes.end());
-        // Two endpoints make one arc; more (a (2,2) violation) are paired
-        // nearest first, as arcs of one sheet of the patch end close together.
-        std::vector<int> left = nodes;
-        while (left.size() >= 2) {
-          size_t bi = 0, bj = 1;
-          double bd = std::numeric_limits<double>::infinity();
-          for (size_t i = 0; i < left.size(); ++i)
-            for (size_t j = i + 1; j < left.size(); ++j) {
-              const Point3& x = node_pos[left[i]];
-              const Point3& y = node_pos[left[j]];
-              const double d = std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]);
-              if (d < bd) bd = d, bi = i, bj = j;
-            }
-          gr.arcs.push_back({left[bi], left[bj]});
-          left.erase(left.begin() + static_cast<long>(bj));
-          left.erase(left.begin() + static_cast<long>(bi));
+          const int arcs = static_cast<int>(gr.arcs.size());
+          const int comps = gr.components();
+          const int nodes = static_cast<int>(gr.nodes.size());
+          if (comps > 1) {
+            tally.add(2, 2);
+            add_finding(r, ctx, "facet-meets-patch-in-several-arcs", patch_name(pa), {key[0], key[1]},
+                        "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + patch_name(pa) + " in " +
+                            std::to_string(comps) + " pieces");
+          } else if (arcs >= nodes) {
+            tally.add(2, 2);
+            add_finding(r, ctx, "facet-meets-patch-in-a-loop", patch_name(pa), {key[0], key[1]},
+                        "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + patch_name(pa) +
+                            " in a closed loop, not an arc");
+          }
         }
       }
-    for (const auto& [p, k] : endpoints) {
-      if (k == 0) continue;
-      met.push_back({2, p});
-      for (int v : psc.patches[p].volumes)
-        if (v >= 0) vols.insert(v);
-      if (k > 2) {
-        tally.add(2, 2);
-        add_finding(r, ctx, "facet-meets-patch-in-several-arcs", patch_name(p), {key[0], key[1]},
-                    "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + patch_name(p) + " in " +
-                        std::to_string((k + 1) / 2) + " arcs");
+      // (2,3): the boundary of F n V is one loop.
+      for (int v = 0; v < nvol; ++v) {
+        NodeGraph gr;
+        bool ok = true;
+        for (int f : around)
+          if (const auto* ev = edge_in_volume(f, v)) {
+            ok = ok && ev->ok;
+            for (const auto& a : ev->arcs) gr.add(a[0], a[1]);
+          }
+        for (auto s = slo; s != shi; ++s)
+          if (on_boundary_of(s->t, v)) {
+            if (!s->ok) ok = false;
+            else gr.add(s->n0, s->n1);
+          }
+        if (gr.arcs.empty()) {
+          // Wholly inside or outside without a piece of edge: a bounded facet inside V has its edges inside.
+          if (!ok) fvol[qi][v].ok = false;
+          continue;
+        }
+        auto& fv = fvol[qi][v];
+        fv.met = true;
+        fv.ok = ok;
+        const int loops = gr.components();
+        fv.disk = loops == 1;
+        if (report) met.push_back({3, v});
+        if (!report) continue;
+        if (!ok) {
+          ++undecided_23;
+        } else if (loops > 1) {
+          tally.add(2, 3);
+          add_finding(r, ctx, "facet-meets-volume-not-in-a-disk", volume_name(v), {key[0], key[1]},
+                      "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + volume_name(v) +
+                          " in a region bounded by " + std::to_string(loops) + " loops, not a disk");
+        }
+      }
+      // P2 of the facet: curves it crosses, patches it meets, volumes.
+      if (report) {
+        std::set<int> vols;
+        for (int f : around) {
+          for (int cell : {vfacets[f].c0, vfacets[f].c1})
+            if (cell_volume[cell] >= 0) vols.insert(cell_volume[cell]);
+          const auto it = facet_patch_hits.find(vfacets[f].key);
+          if (it != facet_patch_hits.end())
+            for (const auto& [pa, cnt] : it->second) met.push_back({2, pa});
+        }
+        const auto ec = edge_curves.find(key);
+        if (ec != edge_curves.end())
+          for (int c : ec->second) {
+            met.push_back({1, c});
+            for (int pa : ctx.inc.curve_patches[c])
+              if (Closure::has(ctx.inc.patch_curves[pa], c)) met.push_back({2, pa});
+          }
+        for (const auto& x : met)
+          if (x.first == 2)
+            for (int v : psc.patches[x.second].volumes)
+              if (v >= 0) vols.insert(v);
+        for (int v : vols) met.push_back({3, v});
+        std::sort(met.begin(), met.end());
+        met.erase(std::unique(met.begin(), met.end()), met.end());
+        if (met.size() > 1) {
+          bool ok = met[1].first > met[0].first;
+          for (size_t a = 1; a < met.size() && ok; ++a) ok = closure.contains(met[a], met[0]);
+          if (!ok) {
+            tally.add(2, -1);
+            std::string names;
+            for (const auto& x : met) names += (names.empty() ? "" : ", ") + elem_name(x);
+            add_finding(r, ctx, "face-meets-non-incident-elements", elem_name(met[0]), {key[0], key[1]},
+                        "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + names +
+                            ": no unique lowest element incident to the others (P2)");
+          }
+        }
       }
     }
-    for (int v : vols) met.push_back({3, v});
-    std::sort(met.begin(), met.end());
-    met.erase(std::unique(met.begin(), met.end()), met.end());
-    if (met.size() > 1) {
-      bool ok = met[1].first > met[0].first;
-      for (size_t a = 1; a < met.size() && ok; ++a) ok = closure.contains(met[a], met[0]);
-      if (!ok) {
-        tally.add(2, -1);
-        std::string names;
-        for (const auto& x : met) names += (names.empty() ? "" : ", ") + elem_name(x);
-        add_finding(r, ctx, "face-meets-non-incident-elements", elem_name(met[0]), {key[0], key[1]},
-                    "the Voronoi facet dual to edge " + simplex_text(key) + " meets " + names +
-                        ": no unique lowest element incident to the others (P2)");
+
+    // (3,2): Vp n sigma is a disk.
+    std::vector<int> patches_met;
+    for (int t : cell_tris[p]) patches_met.push_back(tri_patch[t]);
+    patches_met.erase(std::unique(patches_met.begin(), patches_met.end()), patches_met.end());  // tris sorted by patch
+    for (int pa : patches_met) {
+      cell_met[p].push_back({2, pa});
+      const Piece pc = piece(p, [&](int t) { return tri_patch[t] == pa; });
+      if (!pc.ok) {
+        ++undecided_32;
+        continue;
+      }
+      const int chi = pc.chi();
+      if (pc.components != 1 || chi != 1 || pc.loops != 1) {
+        tally.add(3, 2);
+        add_finding(r, ctx, "cell-meets-patch-not-in-a-disk", patch_name(pa), {p},
+                    "the Voronoi cell of vertex " + std::to_string(p) + " meets " + patch_name(pa) + " in " +
+                        std::to_string(pc.components) + " component(s), Euler characteristic " + std::to_string(chi) +
+                        ", " + std::to_string(pc.loops) + " boundary loop(s), not a disk");
+      }
+    }
+    // (3,3): Vp n V is a ball: S = (Vp n bd V) u (bd Vp n V) is one sphere.
+    for (int v = 0; v < nvol; ++v) {
+      const Piece a = piece(p, [&](int t) { return on_boundary_of(t, v); });
+      int nvv = 0;
+      for (CH c : inc_cells) nvv += cell_volume[c->info()] == v;
+      int nf = 0;
+      bool decided = a.ok;
+      for (size_t qi = 0; qi < qs.size(); ++qi) {
+        const auto& fv = fvol[qi][v];
+        nf += fv.met;
+        decided = decided && fv.ok && (!fv.met || fv.disk);
+      }
+      if (a.tris.empty() && nvv == 0 && nf == 0) continue;
+      cell_met[p].push_back({3, v});
+      if (!decided) {
+        ++undecided_33;
+        continue;
+      }
+      int ne = 0;
+      const int nt = static_cast<int>(a.tris.size());
+      UnionFind uf(nt + static_cast<int>(qs.size()));
+      for (const auto& u : a.unions) uf.unite(u[0], u[1]);
+      auto qindex = [&](int q) { return nt + static_cast<int>(std::lower_bound(qs.begin(), qs.end(), q) - qs.begin()); };
+      for (const auto& fct : inc_facets) {
+        const int f = facet_of[static_cast<size_t>(fct.first->info()) * 4 + fct.second];
+        const auto* ev = edge_in_volume(f, v);
+        if (!ev || ev->arcs.empty()) continue;
+        ne += static_cast<int>(ev->arcs.size());
+        std::vector<int> others;
+        for (int x : vfacets[f].key)
+          if (x != p) others.push_back(x);
+        uf.unite(qindex(others[0]), qindex(others[1]));
+      }
+      for (int s : cell_segs[p])
+        if (on_boundary_of(segs[s].t, v)) {
+          const int q = segs[s].p == p ? segs[s].q : segs[s].p;
+          uf.unite(static_cast<int>(std::lower_bound(a.tris.begin(), a.tris.end(), segs[s].t) - a.tris.begin()), qindex(q));
+        }
+      int comps = 0;
+      for (int i = 0; i < nt; ++i) comps += uf.find(i) == i;
+      for (size_t qi = 0; qi < qs.size(); ++qi)
+        if (fvol[qi][v].met) comps += uf.find(nt + static_cast<int>(qi)) == nt + static_cast<int>(qi);
+      // chi(A) - chi(A n B) = nv - ne + F; chi(B) = facets - edge pieces + vertices inside.
+      const int chi = a.nv - a.ne + nt + nf - ne + nvv;
+      if (comps != 1 || chi != 2) {
+        tally.add(3, 3);
+        add_finding(r, ctx, "cell-meets-volume-not-in-a-ball", volume_name(v), {p},
+                    "the Voronoi cell of vertex " + std::to_string(p) + " meets " + volume_name(v) +
+                        " in a region whose boundary has " + std::to_string(comps) +
+                        " component(s) and Euler characteristic " + std::to_string(chi) + ", not a 2-sphere");
       }
     }
   }
 
-  // (3,2): Vp ∩ sigma is a disk only if its boundary is one loop. Curve arcs
-  // inside Vp join the graph of every patch the curve bounds.
-  for (const auto& run : curve_runs)
-    for (int p : ctx.inc.curve_patches[run.curve])
-      if (Closure::has(ctx.inc.patch_curves[p], run.curve)) {
-        auto& gr = loop_graphs[{run.owner, p}];
-        gr.nodes.push_back(run.from);
-        gr.nodes.push_back(run.to);
-        gr.arcs.push_back({run.from, run.to});
-      }
-  for (auto& [vp, gr] : loop_graphs) {
-    std::sort(gr.nodes.begin(), gr.nodes.end());
-    gr.nodes.erase(std::unique(gr.nodes.begin(), gr.nodes.end()), gr.nodes.end());
-    auto idx = [&](int n) { return static_cast<int>(std::lower_bound(gr.nodes.begin(), gr.nodes.end(), n) - gr.nodes.begin()); };
-    UnionFind uf(static_cast<int>(gr.nodes.size()));
-    for (const auto& a : gr.arcs) uf.unite(idx(a[0]), idx(a[1]));
-    int loops = 0;
-    for (size_t i = 0; i < gr.nodes.size(); ++i) loops += uf.find(static_cast<int>(i)) == static_cast<int>(i);
-    if (loops > 1) {
-      tally.add(3, 2);
-      add_finding(r, ctx, "cell-meets-patch-not-in-a-disk", patch_name(vp.second), {vp.first},
-                  "the Voronoi cell of vertex " + std::to_string(vp.first) + " meets " + patch_name(vp.second) +
-                      " in a region bounded by " + std::to_string(loops) + " loops, not a disk");
-    }
-  }
-
-  // Voronoi cells: P2 from the corners, curves, patches and volumes they meet.
-  std::map<int, std::vector<Elem>> cell_met;
-  for (size_t k = 0; k < psc.corners.size(); ++k) {
-    const Point3& q = psc.vertices[psc.corners[k]];
-    cell_met[rt.nearest_power_vertex(BP(q[0], q[1], q[2]))->info()].push_back({0, static_cast<int>(k)});
-  }
+  // P2 of the cells: corners, curves, patches and volumes they meet.
   for (const auto& [v, cs] : cell_curves)
     for (int c : cs) cell_met[v].push_back({1, c});
   for (const auto& [fk, hits] : facet_patch_hits)
     for (int v : fk)
       for (const auto& [p, cnt] : hits) cell_met[v].push_back({2, p});
   for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
-    const int vol = cell_volume.at(c);
+    const int vol = cell_volume[c->info()];
     if (vol >= 0)
       for (int j = 0; j < 4; ++j) cell_met[c->vertex(j)->info()].push_back({3, vol});
   }
@@ -528,17 +926,32 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   r.figures = {{"voronoi_edges", static_cast<double>(edges_checked)},
                {"voronoi_facets", static_cast<double>(facets_checked)},
                {"voronoi_cells", static_cast<double>(rt.number_of_vertices())},
-               {"restricted_delaunay_mismatches", static_cast<double>(rdc_mismatches)}};
+               {"restricted_delaunay_mismatches", static_cast<double>(rdc_mismatches)},
+               {"input_edge_walks", static_cast<double>(nedges)},
+               {"facet_triangle_segments", static_cast<double>(segs.size())},
+               {"walk_ties", static_cast<double>(walk_ties)},
+               {"undecided_k2_j2", static_cast<double>(undecided_22)},
+               {"undecided_k2_j3", static_cast<double>(undecided_23)},
+               {"undecided_k3_j2", static_cast<double>(undecided_32)},
+               {"undecided_k3_j3", static_cast<double>(undecided_33)}};
   for (const auto& [k, v] : tally.by_kj) {
     std::string name = k;
     const auto pos = name.find("_j-1");
     if (pos != std::string::npos) name = name.substr(0, pos) + "_p2";
     r.figures.push_back({name, static_cast<double>(v)});
   }
-  if (walk_stalls > 0) r.notes.push_back(std::to_string(walk_stalls) + " curve walks stopped at their step budget");
-  r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (3,1) (3,2) and P2; (2,2) counts arc endpoints and (3,2) counts "
-                    "boundary loops, so closed loops that meet no Voronoi edge and no curve, and handles inside one "
-                    "cell, are not seen; (2,3) (3,3) are judged only through their boundaries");
+  if (walk_stalls > 0) r.notes.push_back(std::to_string(walk_stalls) + " input-edge walks stopped at their step budget");
+  if (walk_ties > 0)
+    r.notes.push_back(std::to_string(walk_ties) + " walk steps passed exactly through a Voronoi edge or vertex (ties "
+                      "broken by vertex order)");
+  const int undecided = undecided_22 + undecided_23 + undecided_32 + undecided_33;
+  if (undecided > 0)
+    r.notes.push_back(std::to_string(undecided) + " (face, element) pairs left undecided (figures undecided_kK_jJ): a "
+                      "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
+                      "ends' volumes disagree with its crossings (a degenerate position, or the rounded orthocenters)");
+  r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (2,3) (3,1) (3,2) (3,3) and P2, on complexes built from exact "
+                    "walks of every input edge through the power diagram and filtered-exact crossings of Voronoi edges "
+                    "(between rounded orthocenters) with input triangles");
   return r;
 }
 

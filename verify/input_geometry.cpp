@@ -71,6 +71,7 @@ struct InputGeometry::Impl {
   std::vector<std::unique_ptr<TriangleTree>> patch_trees;
   TriangleTree all;
   std::vector<int> all_patch;  // patch of each triangle of `all`
+  std::vector<int> all_index;  // its index within the patch
   std::vector<std::vector<double>> curve_arc;  // cumulative length at each curve vertex (closed: one more)
 
   // Closest point on segment a-b to p: (squared distance, parameter in [0,1]).
@@ -146,6 +147,31 @@ struct InputGeometry::Impl {
     return merged;
   }
 
+  template <typename Query>
+  std::vector<TriangleHit> triangle_hits(const Query& q, const P3& source, double length_scale) const {
+    std::vector<TriangleHit> out;
+    if (all.tris.empty()) return out;
+    using Inter = typename Tree::template Intersection_and_primitive_id<Query>::Type;
+    std::vector<Inter> found;
+    all.tree.all_intersections(q, std::back_inserter(found));
+    for (const auto& f : found) {
+      const int tri = static_cast<int>(f.second - all.tris.begin());
+      P3 x;
+      if (const P3* p = boost::get<P3>(&f.first)) {
+        x = *p;
+      } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&f.first)) {
+        x = CGAL::midpoint(s->source(), s->target());
+      } else {
+        continue;
+      }
+      out.push_back({all_patch[tri], all_index[tri], std::sqrt(CGAL::squared_distance(source, x)) / length_scale});
+    }
+    std::sort(out.begin(), out.end(), [](const TriangleHit& a, const TriangleHit& b) {
+      return a.t != b.t ? a.t < b.t : (a.patch != b.patch ? a.patch < b.patch : a.triangle < b.triangle);
+    });
+    return out;
+  }
+
   // Ray parity for volume v along one direction.
   bool parity_inside(int v, const Point3& p, const V3& dir, double eps) const {
     const K::Ray_3 ray(cg(p), dir);
@@ -180,6 +206,7 @@ InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
       tree->tris.push_back(t);
       impl_->all.tris.push_back(t);
       impl_->all_patch.push_back(static_cast<int>(pi));
+      impl_->all_index.push_back(static_cast<int>(&tr - psc.patches[pi].triangles.data()));
     }
     tree->build();
     impl_->patch_trees.push_back(std::move(tree));
@@ -259,6 +286,18 @@ std::vector<PatchHit> InputGeometry::ray_hits(const Point3& source, const Point3
   const V3 d(direction[0], direction[1], direction[2]);
   if (d == CGAL::NULL_VECTOR) return {};
   return impl_->hits(K::Ray_3(s, d), s, 1.0, 1e-12 * diagonal_);
+}
+
+std::vector<TriangleHit> InputGeometry::segment_triangle_hits(const Point3& a, const Point3& b) const {
+  const P3 pa = cg(a), pb = cg(b);
+  if (pa == pb) return {};
+  return impl_->triangle_hits(K::Segment_3(pa, pb), pa, std::sqrt(CGAL::squared_distance(pa, pb)));
+}
+std::vector<TriangleHit> InputGeometry::ray_triangle_hits(const Point3& source, const Point3& direction) const {
+  const P3 s = cg(source);
+  const V3 d(direction[0], direction[1], direction[2]);
+  if (d == CGAL::NULL_VECTOR) return {};
+  return impl_->triangle_hits(K::Ray_3(s, d), s, 1.0);
 }
 
 }  // namespace delpsc

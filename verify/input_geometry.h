@@ -34,6 +34,15 @@ struct PatchHit {
   Point3 x;
 };
 
+// A crossing of a segment or ray with one input triangle (not merged with
+// its neighbours where the query passes through a shared edge or vertex):
+// `triangle` indexes psc.patches[patch].triangles.
+struct TriangleHit {
+  int patch;
+  int triangle;
+  double t;
+};
+
 class InputGeometry {
  public:
   // Precondition: psc passed validate().
@@ -60,6 +69,11 @@ class InputGeometry {
   // through a shared triangle edge or vertex are merged (per patch).
   std::vector<PatchHit> segment_hits(const Point3& a, const Point3& b) const;
   std::vector<PatchHit> ray_hits(const Point3& source, const Point3& direction) const;
+  // Every input triangle the query meets (filtered exact do_intersect on the
+  // query as given), sorted by t then (patch, triangle); degenerate input
+  // triangles are never reported.
+  std::vector<TriangleHit> segment_triangle_hits(const Point3& a, const Point3& b) const;
+  std::vector<TriangleHit> ray_triangle_hits(const Point3& source, const Point3& direction) const;
 
  private:
   struct Impl;

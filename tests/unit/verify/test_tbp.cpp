@@ -42,6 +42,11 @@ TEST(Tbp, DenseBlobSamplePassesEveryCheck) {
   ASSERT_NE(tbp, nullptr);
   EXPECT_EQ(tbp->status, CheckStatus::Pass);
   EXPECT_EQ(tbp->figure("restricted_delaunay_mismatches"), 0.0);
+  // Every (face, element) pair decided: each cell meets the patch in a disk
+  // and the volume in a ball, each facet the patch in an arc and the volume in a disk.
+  for (const char* u : {"undecided_k2_j2", "undecided_k2_j3", "undecided_k3_j2", "undecided_k3_j3"})
+    EXPECT_EQ(tbp->figure(u), 0.0) << u << "\n" << dump(*tbp);
+  EXPECT_GT(tbp->figure("facet_triangle_segments"), 100.0);
 }
 
 TEST(Tbp, MeshThatIsNotTheRestrictedComplexFails) {
