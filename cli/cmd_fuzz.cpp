@@ -2,9 +2,13 @@
 // A campaign of random generator cases. Each case runs in a child process
 // (`delpsc fuzz --case N`, under a time limit), so a crash or a hang is a
 // finding, not the end of the campaign. A failing case is shrunk by the child
-// and written to DIR as .psc.json + .case.json.
+// and written to DIR (corpus/regression) as .psc.json + .case.json, then added
+// to the corpus manifest as a regression case.
+// `delpsc fuzz --replay FILE.case.json...` judges kept counterexamples again.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -16,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "fuzz/counterexample.h"
 #include "fuzz/fuzz.h"
 #include "harness/child_process.h"
 #include "psc/errors.h"
@@ -26,7 +31,11 @@ namespace {
 struct FuzzArgs {
   double minutes = 1;
   int jobs = 0;
-  std::string out = "corpus/fuzz";
+  std::string out = "corpus/regression";
+  std::string manifest = "corpus/manifest.json";
+  bool no_manifest = false;
+  std::vector<std::string> replay;
+  std::vector<std::string> keep;
   std::string families;
   std::uint64_t seed = 1;
   double lambda_rel = 0.2;
@@ -66,7 +75,7 @@ int run_one(const FuzzArgs& a) {
     const GeneratorCase small = shrink_case(c, f.property, o, 24, a.shrink_seconds);
     FuzzOutcome shrunk = run_fuzz_case(small, o);
     if (!shrunk.fails(f.property)) shrunk = outcome;  // flaky: keep the original
-    const std::string path = write_counterexample(shrunk, f.property, a.out);
+    const std::string path = write_counterexample(shrunk, f.property, o, a.out);
     failures.push_back({{"property", f.property}, {"message", f.message}, {"path", path}});
   }
   j["failures"] = failures;
@@ -76,6 +85,9 @@ int run_one(const FuzzArgs& a) {
 
 int run_campaign(const FuzzArgs& a) {
   const FuzzOptions o = options_of(a);  // checks --families before starting
+  if (!a.no_manifest && !std::ifstream(a.manifest))
+    throw InputError("file-readable", a.manifest,
+                     "cannot open the corpus manifest " + a.manifest + " (give --manifest PATH or --no-manifest)");
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   const auto start = std::chrono::steady_clock::now();
   const double budget_s = a.minutes * 60;
@@ -141,8 +153,44 @@ int run_campaign(const FuzzArgs& a) {
   if (by_property.empty()) std::cout << " none";
   for (const auto& [p, n] : by_property) std::cout << " " << p << "=" << n;
   std::cout << "\n";
-  for (const auto& p : paths) std::cout << "  counterexample: " << p << "\n";
+  std::sort(paths.begin(), paths.end());
+  paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
+  for (const auto& p : paths) {
+    std::cout << "  counterexample: " << p;
+    if (!a.no_manifest) std::cout << (add_to_manifest(p, a.manifest) ? " (added to " : " (already in ") << a.manifest << ")";
+    std::cout << "\n";
+  }
+  if (!paths.empty())
+    std::cout << "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test once committed)\n";
   return failed_cases == 0 ? kExitOk : kExitCheckFailed;
+}
+
+// Copies counterexamples found elsewhere (by the ctest properties) into the
+// corpus and adds them to the manifest.
+int run_keep(const FuzzArgs& a) {
+  for (const std::string& path : a.keep) {
+    const Counterexample k = read_counterexample(path);
+    FuzzOutcome outcome;
+    outcome.input = k.input;
+    outcome.failures = {{k.property, k.message}};
+    // Renamed to the campaign's fuzz-PROPERTY-FAMILY-sSEED-HASH, so kept cases never collide.
+    const std::string kept = write_counterexample(outcome, k.property, k.options, a.out, k.rc_params);
+    const bool added = add_to_manifest(kept, a.manifest);
+    std::cout << kept << (added ? ": added to " : ": already in ") << a.manifest << "\n";
+  }
+  return kExitOk;
+}
+
+// Judges kept counterexamples again: exit 0 when every one is as its status
+// says (open: still fails; fixed: holds), 1 otherwise.
+int run_replay(const FuzzArgs& a) {
+  bool all_as_expected = true;
+  for (const std::string& path : a.replay) {
+    const ReplayResult r = replay_counterexample(path);
+    std::cout << path << ": " << r.summary << "\n";
+    all_as_expected = all_as_expected && r.as_expected;
+  }
+  return all_as_expected ? kExitOk : kExitCheckFailed;
 }
 
 }  // namespace
@@ -153,7 +201,19 @@ void add_fuzz_command(CLI::App& app, Action& action) {
                                              "judged by the checkers; failing cases are shrunk and kept");
   sub->add_option("--minutes", args->minutes, "length of the campaign")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   sub->add_option("--jobs", args->jobs, "parallel cases (default: every core)")->check(CLI::Range(0, 256));
-  sub->add_option("--out", args->out, "where shrunk counterexamples are written")->capture_default_str();
+  sub->add_option("--out", args->out, "where shrunk counterexamples are written (.psc.json + .case.json)")
+      ->capture_default_str();
+  sub->add_option("--manifest", args->manifest, "corpus manifest that gets a 'regression' case per counterexample")
+      ->capture_default_str();
+  sub->add_flag("--no-manifest", args->no_manifest, "keep counterexamples out of the manifest");
+  sub->add_option("--replay", args->replay,
+                  "judge kept counterexamples (.case.json) again instead of a campaign; exit 0 when each is as "
+                  "its status says (open: still fails, fixed: holds)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--keep", args->keep,
+                  "copy counterexamples (.case.json, e.g. from the ctest properties) into --out and add them to "
+                  "--manifest")
+      ->check(CLI::ExistingFile);
   sub->add_option("--families", args->families, "comma-separated families (default: all but composite)");
   sub->add_option("--seed", args->seed, "campaign seed: case n is drawn from (seed, n)")->capture_default_str();
   sub->add_option("--lambda-rel", args->lambda_rel, "coarsest lambda, relative to the bounding-box diagonal")
@@ -168,7 +228,11 @@ void add_fuzz_command(CLI::App& app, Action& action) {
   sub->add_option("--shrink-seconds", args->shrink_seconds, "time a failing case may spend shrinking (internal)")
       ->group("");
   sub->callback([&action, args] {
-    action = [args] { return args->case_number >= 0 ? run_one(*args) : run_campaign(*args); };
+    action = [args] {
+      if (!args->replay.empty()) return run_replay(*args);
+      if (!args->keep.empty()) return run_keep(*args);
+      return args->case_number >= 0 ? run_one(*args) : run_campaign(*args);
+    };
   });
 }
 

@@ -1,15 +1,9 @@
 #include "fuzz/fuzz.h"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-
-#include <nlohmann/json.hpp>
 
 #include "mesher/delpsc_mesher.h"
-#include "psc/psc_json.h"
 #include "psc/validate.h"
 #include "verify/verify.h"
 
@@ -67,8 +61,9 @@ std::string first_findings(const VerifyReport& report, const std::vector<std::st
 }  // namespace
 
 const std::vector<std::string>& fuzz_property_names() {
-  static const std::vector<std::string> names = {"generator-valid", "expected-on-input", "terminates", "t1-t2",
-                                                 "homeomorphic",    "deterministic",     "no-exception"};
+  static const std::vector<std::string> names = {"generator-valid", "expected-on-input",        "terminates",
+                                                 "t1-t2",           "tbp-implies-homeomorphic", "homeomorphic",
+                                                 "deterministic",   "no-exception"};
   return names;
 }
 
@@ -90,6 +85,17 @@ ParamValues default_fuzz_caps() {
 }
 
 FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options) {
+  try {
+    return run_fuzz_input(generate_case(c), c, options);
+  } catch (const std::exception& e) {
+    FuzzOutcome out;
+    out.input = c;
+    out.failures.push_back({"no-exception", std::string("generating: ") + e.what()});
+    return out;
+  }
+}
+
+FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FuzzOutcome out;
   out.input = c;
@@ -97,7 +103,6 @@ FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options) {
     out.failures.push_back({property, message});
   };
   try {
-    const Psc psc = generate_case(c);
     const ValidationResult valid = validate(psc);
     if (!valid.ok()) {
       fail("generator-valid", valid.violations.front().rule + " " + valid.violations.front().element + ": " +
@@ -126,15 +131,23 @@ FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options) {
           break;
         }
         const bool finest = h == options.halvings;
+        const std::string at = "lambda_rel " + std::to_string(params.lambda_rel) + ": ";
         VerifyOptions vo;
-        vo.checks = {"vertices", "manifold", "boundary"};
-        if (finest) vo.checks.insert(vo.checks.end(), {"topology", "tbp"});
+        vo.checks = {"vertices", "manifold", "boundary", "topology", "tbp"};
         const VerifyReport report = verify_mesh(psc, result.mesh, vo);
         const std::string t12 = first_findings(report, {"vertices", "manifold", "boundary"});
-        if (!t12.empty()) fail("t1-t2", "lambda_rel " + std::to_string(params.lambda_rel) + ": " + t12);
+        if (!t12.empty()) fail("t1-t2", at + t12);
+        // Edelsbrunner-Shah: a restricted Delaunay complex with the topological
+        // ball property is homeomorphic to the input, at any lambda. A failure
+        // is a mesher bug or a gap in the tbp checker.
+        const std::string topology = first_findings(report, {"topology"});
+        const CheckResult* tbp = report.find("tbp");
+        if (t12.empty() && tbp && tbp->status == CheckStatus::Pass && !topology.empty() &&
+            !out.fails("tbp-implies-homeomorphic"))
+          fail("tbp-implies-homeomorphic", at + "tbp passes but " + topology);
         if (finest) {
           const std::string homeo = first_findings(report, {"topology", "tbp"});
-          if (!homeo.empty()) fail("homeomorphic", "lambda_rel " + std::to_string(params.lambda_rel) + ": " + homeo);
+          if (!homeo.empty()) fail("homeomorphic", at + homeo);
         }
         if (h == 0 && options.check_determinism) {
           const MeshResult again = mesh_psc(psc, params);
@@ -203,35 +216,5 @@ GeneratorCase shrink_case(const GeneratorCase& c, const std::string& property, c
 }
 
 void showValue(const GeneratorCase& c, std::ostream& os) { os << generator_command(c); }
-
-std::string write_counterexample(const FuzzOutcome& outcome, const std::string& property, const std::string& dir,
-                                 const std::string& rc_params, const std::string& stem_name) {
-  std::filesystem::create_directories(dir);
-  const GeneratorCase& c = outcome.input;
-  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a of the reproduce command
-  for (unsigned char ch : generator_command(c)) hash = (hash ^ ch) * 1099511628211ULL;
-  char tag[8];
-  std::snprintf(tag, sizeof tag, "%06llx", static_cast<unsigned long long>(hash & 0xFFFFFF));
-  const std::string base =
-      stem_name.empty() ? "fuzz-" + property + "-" + c.family + "-s" + std::to_string(c.seed) + "-" + tag : stem_name;
-  const std::string stem = dir + "/" + base;
-  Psc psc = generate_case(c);
-  psc.name = "fuzz-" + property + "-" + c.family + "-s" + std::to_string(c.seed);
-  write_psc_json(psc, stem + ".psc.json");
-  nlohmann::json j;
-  j["family"] = c.family;
-  j["seed"] = c.seed;
-  j["params"] = c.params;
-  j["reproduce"] = generator_command(c);
-  j["property"] = property;
-  // Ready to paste into corpus/manifest.json as a case's "source" (tag it "regression").
-  j["corpus_source"] = {{"generator", c.family}, {"seed", c.seed}, {"set", c.params}};
-  if (!rc_params.empty()) j["rc_params"] = rc_params;
-  nlohmann::json failures = nlohmann::json::array();
-  for (const auto& f : outcome.failures) failures.push_back({{"property", f.property}, {"message", f.message}});
-  j["failures"] = failures;
-  std::ofstream(stem + ".case.json") << j.dump(2) << "\n";
-  return stem + ".psc.json";
-}
 
 }  // namespace delpsc

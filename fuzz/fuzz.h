@@ -33,6 +33,8 @@ struct FuzzOptions {
 //   expected-on-input  the topology checker, run on the input itself, agrees with `expected`
 //   terminates         the mesher ends within its budget at every lambda
 //   t1-t2              vertices, manifold and boundary checks pass at every lambda
+//   tbp-implies-homeomorphic  at every lambda: when tbp passes, topology passes
+//                      (Edelsbrunner-Shah; holds however coarse the mesh)
 //   homeomorphic       topology and tbp checks pass at the finest lambda
 //   deterministic      meshing twice gives identical output
 //   no-exception       nothing threw (a message names the exception)
@@ -53,6 +55,8 @@ struct FuzzOutcome {
 };
 
 FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options);
+// The same on an input already generated (a kept counterexample); `c` names it.
+FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOptions& options);
 
 // Greedy shrinking: moves parameters toward their defaults and the seed
 // toward 1, one change at a time, keeping a change when `property` still
@@ -60,13 +64,6 @@ FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options);
 // Returns the smallest failing case found.
 GeneratorCase shrink_case(const GeneratorCase& c, const std::string& property, const FuzzOptions& options,
                           int max_runs = 24, double max_seconds = 0);
-
-// Writes DIR/STEM.psc.json (the input) and DIR/STEM.case.json (family, seed,
-// params, the reproduce command, a corpus/manifest.json "source" entry, the
-// failures, and `rc_params` when given). STEM defaults to
-// fuzz-PROPERTY-FAMILY-sSEED-HASH (HASH of the parameters). Returns the .psc.json path.
-std::string write_counterexample(const FuzzOutcome& outcome, const std::string& property, const std::string& dir,
-                                 const std::string& rc_params = "", const std::string& stem = "");
 
 // "delpsc generate ..." for RapidCheck's counterexample printout.
 void showValue(const GeneratorCase& c, std::ostream& os);

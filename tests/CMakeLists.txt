@@ -11,7 +11,7 @@ function(delpsc_add_gtest name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     DELPSC_FIXTURES="${DELPSC_FIXTURES}" DELPSC_CGAL_DATA="${DELPSC_CGAL_DATA}"
-    DELPSC_BINARY="$<TARGET_FILE:delpsc>")
+    DELPSC_BINARY="$<TARGET_FILE:delpsc>" DELPSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   delpsc_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)

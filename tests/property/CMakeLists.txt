@@ -1,6 +1,16 @@
 # RapidCheck properties of the mesher and checkers over generated PSCs (issue 5).
 find_package(rapidcheck REQUIRED)
 delpsc_add_gtest(fuzz_properties LABELS property
-  SOURCES test_fuzz_properties.cpp test_fuzz_cli.cpp
-  LIBS delpsc_fuzz rapidcheck)
+  SOURCES test_fuzz_properties.cpp test_fuzz_cli.cpp test_counterexample.cpp
+  LIBS delpsc_fuzz delpsc_reports rapidcheck)
 add_dependencies(fuzz_properties delpsc)
+
+# Every kept counterexample is judged again: an open one must still fail (and
+# says so when it starts to hold), a fixed one must keep holding.
+file(GLOB kept CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/corpus/regression/*.case.json)
+foreach(case_json ${kept})
+  get_filename_component(name ${case_json} NAME)
+  string(REGEX REPLACE "\\.case\\.json$" "" name ${name})
+  add_test(NAME regression.${name} COMMAND delpsc fuzz --replay ${case_json})
+  set_tests_properties(regression.${name} PROPERTIES LABELS "property;regression" TIMEOUT 600)
+endforeach()

@@ -3,6 +3,10 @@
 
 #include <unistd.h>
 
+#include <filesystem>
+
+#include "reports/manifest.h"
+
 #include "support/run_command.h"
 
 namespace delpsc {
@@ -11,10 +15,41 @@ namespace {
 TEST(FuzzCommand, ShortCampaignPrintsItsFigures) {
   const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "-fuzz";
   const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 0.05 --jobs 1 --families box " +
-                                      "--halvings 0 --lambda-rel 0.5 --out " + out);
+                                      "--halvings 0 --lambda-rel 0.5 --no-manifest --out " + out);
   EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code << "\n" << r.err;
   EXPECT_NE(r.out.find("cases/min"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("failures by property:"), std::string::npos) << r.out;
+}
+
+TEST(FuzzCommand, CampaignKeepsCounterexamplesInTheManifest) {
+  const std::string dir = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "-fuzz-keep";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string manifest = dir + "/manifest.json";
+  std::filesystem::copy_file(std::string(DELPSC_SOURCE_DIR) + "/corpus/manifest.json", manifest);
+  // Genus 2 at half the diagonal cannot keep its handles: homeomorphic fails.
+  const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 0.02 --jobs 1 --families genus " +
+                                      "--halvings 0 --lambda-rel 0.5 --manifest " + manifest + " --out " + dir +
+                                      "/regression");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("homeomorphic="), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(added to " + manifest + ")"), std::string::npos) << r.out;
+  const Manifest m = read_manifest(manifest);
+  EXPECT_TRUE(m.cases.back().has_tag("regression"));
+  // The kept case replays as open: it still fails, as its status says.
+  std::string kept;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/regression"))
+    if (e.path().string().find(".case.json") != std::string::npos) kept = e.path().string();
+  ASSERT_FALSE(kept.empty());
+  const auto replay = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --replay " + kept);
+  EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
+  EXPECT_NE(replay.out.find("still fails (open)"), std::string::npos) << replay.out;
+}
+
+TEST(FuzzCommand, MissingManifestIsBadUsageBeforeTheCampaign) {
+  const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 5 --manifest /nonexistent/m.json");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--no-manifest"), std::string::npos) << r.err;
 }
 
 TEST(FuzzCommand, UnknownFamilyIsBadUsage) {

@@ -2,16 +2,20 @@
 // (issue 5). A short budget by default (RC_PARAMS="max_success=N" raises it;
 // `delpsc fuzz` runs long campaigns). Shrinking moves each parameter toward
 // its default, the family toward the simplest and the seed toward 1; the
-// final counterexample is written as .psc.json + .case.json under
-// $DELPSC_FUZZ_OUT (default: fuzz-counterexamples/ in the test's directory),
-// ready to be copied into corpus/.
+// final counterexample is written as .psc.json + .case.json (with the
+// RC_PARAMS reproduce string) under $DELPSC_FUZZ_OUT (default:
+// fuzz-counterexamples/ in the test's directory); `delpsc fuzz --replay` judges
+// it again, and copying both files to corpus/regression/ (or letting
+// `delpsc fuzz` keep its own) makes it a regression case.
 #include <chrono>
 #include <cstdlib>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include "fuzz/counterexample.h"
 #include "fuzz/fuzz.h"
 
 namespace delpsc {
@@ -61,9 +65,11 @@ std::string out_dir() {
   return env ? env : "fuzz-counterexamples";
 }
 
-// Judges one case; a failure is written as rc-PROPERTY.*: every smaller
-// failure found while shrinking overwrites it, so the file left is the
-// shrunk counterexample.
+// The .case.json the newest failure was written to (the smallest so far:
+// every smaller failure found while shrinking overwrites it).
+std::string last_counterexample;
+
+// Judges one case; a failure is written as rc-PROPERTY.*.
 // Shrinking is time-boxed: once a property has failed, runs after
 // kShrinkSeconds pass trivially, so RapidCheck keeps the smallest failure
 // found so far (a candidate that passes is never accepted as smaller).
@@ -81,10 +87,40 @@ void judge(const GeneratorCase& c, const FuzzOptions& options, const std::vector
     for (const auto& p : properties) watched = watched || p == f.property;
     if (!watched) continue;
     if (first_failure == std::chrono::steady_clock::time_point{}) first_failure = std::chrono::steady_clock::now();
-    const std::string path = write_counterexample(outcome, f.property, out_dir(), "", "rc-" + f.property);
-    RC_FAIL(f.property + " fails for `" + generator_command(c) + "`: " + f.message + "\n  written: " + path);
+    last_counterexample = write_counterexample(outcome, f.property, options, out_dir(), "", "rc-" + f.property);
+    RC_FAIL(f.property + " fails for `" + generator_command(c) + "`: " + f.message + "\n  written: " +
+            last_counterexample);
   }
 }
+
+// RC_GTEST_PROP, and on failure RapidCheck's reproduce string goes into the
+// counterexample's .case.json, so the kept case can be replayed under
+// RapidCheck (RC_PARAMS) as well as by `delpsc fuzz --replay`.
+template <typename Property>
+void check_property(Property property) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  rc::detail::TestMetadata metadata;
+  metadata.id = std::string(info->test_suite_name()) + "/" + info->name();
+  metadata.description = info->name();
+  last_counterexample.clear();
+  const auto result = rc::detail::checkTestable(property, metadata);
+  if (result.template is<rc::detail::SuccessResult>()) return;
+  std::ostringstream message;
+  rc::detail::printResultMessage(result, message);
+  if (result.template is<rc::detail::FailureResult>() && !last_counterexample.empty()) {
+    rc::detail::Configuration config = rc::detail::configuration();
+    config.reproduce[metadata.id] = result.template get<rc::detail::FailureResult>().reproduce;
+    const std::string rc_params = rc::detail::configToMinimalString(config);
+    set_rc_params(last_counterexample, rc_params);
+    message << "\nkept: " << last_counterexample << "\nreproduce: RC_PARAMS=\"" << rc_params << "\"";
+  }
+  FAIL() << message.str();
+}
+
+#define DELPSC_FUZZ_PROP(Name)                            \
+  void fuzz_property_##Name();                            \
+  TEST(Fuzz, Name) { check_property(&fuzz_property_##Name); } \
+  void fuzz_property_##Name()
 
 FuzzOptions quick_options() {
   FuzzOptions o;
@@ -95,27 +131,35 @@ FuzzOptions quick_options() {
   return o;
 }
 
-RC_GTEST_PROP(Fuzz, GeneratedInputsHoldTheirTruth, ()) {
+DELPSC_FUZZ_PROP(GeneratedInputsHoldTheirTruth) {
   static std::chrono::steady_clock::time_point first_failure;
   FuzzOptions o = quick_options();
   o.halvings = -1;  // no meshing: validity and the checkers on the input only
   judge(*arbitrary_case(), o, {"generator-valid", "expected-on-input", "no-exception"}, first_failure);
 }
 
-RC_GTEST_PROP(Fuzz, MesherTerminatesWithT1AndT2, ()) {
+DELPSC_FUZZ_PROP(MesherTerminatesWithT1AndT2) {
   static std::chrono::steady_clock::time_point first_failure;
   FuzzOptions o = quick_options();
   o.check_determinism = false;
   judge(*arbitrary_case(), o, {"generator-valid", "terminates", "t1-t2", "no-exception"}, first_failure);
 }
 
+// Edelsbrunner-Shah at every lambda: a mesh whose Voronoi diagram has the
+// topological ball property is homeomorphic to the input; and meshing twice
+// gives the same mesh. Both hold however coarse lambda is.
+DELPSC_FUZZ_PROP(TbpImpliesHomeomorphicAndDeterministic) {
+  static std::chrono::steady_clock::time_point first_failure;
+  judge(*arbitrary_case(), quick_options(), {"tbp-implies-homeomorphic", "deterministic"}, first_failure);
+}
+
 // DISABLED_ in the default ctest run: at the short halving sequence ctest can
 // afford (lambda_rel 0.25, 0.125) the mesh is often not yet homeomorphic, as
 // the paper only promises for lambda small enough. Run it with
 // --gtest_also_run_disabled_tests, or `delpsc fuzz --halvings N` for a campaign.
-RC_GTEST_PROP(Fuzz, DISABLED_FinestLambdaIsHomeomorphicAndDeterministic, ()) {
+DELPSC_FUZZ_PROP(DISABLED_FinestLambdaIsHomeomorphic) {
   static std::chrono::steady_clock::time_point first_failure;
-  judge(*arbitrary_case(), quick_options(), {"homeomorphic", "deterministic"}, first_failure);
+  judge(*arbitrary_case(), quick_options(), {"homeomorphic"}, first_failure);
 }
 
 }  // namespace

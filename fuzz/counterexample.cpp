@@ -1,0 +1,163 @@
+#include "fuzz/counterexample.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "psc/atomic_file.h"
+#include "psc/errors.h"
+#include "psc/psc_json.h"
+
+namespace delpsc {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+std::string stem_of(const GeneratorCase& c, const std::string& property) {
+  std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a of the reproduce command
+  for (unsigned char ch : generator_command(c)) hash = (hash ^ ch) * 1099511628211ULL;
+  char tag[8];
+  std::snprintf(tag, sizeof tag, "%06llx", static_cast<unsigned long long>(hash & 0xFFFFFF));
+  return "fuzz-" + property + "-" + c.family + "-s" + std::to_string(c.seed) + "-" + tag;
+}
+
+json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("file-readable", path, "cannot open " + path);
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError("json-syntax", path, path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+void write_json(const std::string& path, const json& j) { write_text_atomically(path, j.dump(1) + "\n"); }
+
+}  // namespace
+
+std::string write_counterexample(const FuzzOutcome& outcome, const std::string& property,
+                                 const FuzzOptions& options, const std::string& dir, const std::string& rc_params,
+                                 const std::string& stem_name) {
+  std::filesystem::create_directories(dir);
+  const GeneratorCase& c = outcome.input;
+  const std::string stem = dir + "/" + (stem_name.empty() ? stem_of(c, property) : stem_name);
+  Psc psc = generate_case(c);
+  psc.name = "fuzz-" + property + "-" + c.family + "-s" + std::to_string(c.seed);
+  write_file_atomically(stem + ".psc.json", [&](const std::string& tmp) { write_psc_json(psc, tmp); });
+  json j;
+  j["format"] = "delpsc-counterexample";
+  j["property"] = property;
+  j["status"] = "open";
+  j["family"] = c.family;
+  j["seed"] = c.seed;
+  j["params"] = c.params;
+  j["reproduce"] = generator_command(c);
+  j["input"] = std::filesystem::path(stem).filename().string() + ".psc.json";
+  j["options"] = {{"lambda_rel", options.lambda_rel},
+                  {"halvings", options.halvings},
+                  {"max_vertices", options.max_vertices},
+                  {"time_limit_s", options.time_limit_s},
+                  {"check_determinism", options.check_determinism}};
+  if (!rc_params.empty()) j["rc_params"] = rc_params;
+  json failures = json::array();
+  for (const auto& f : outcome.failures) failures.push_back({{"property", f.property}, {"message", f.message}});
+  j["failures"] = failures;
+  write_json(stem + ".case.json", j);
+  return stem + ".case.json";
+}
+
+Counterexample read_counterexample(const std::string& path) {
+  const json j = read_json(path);
+  Counterexample k;
+  try {
+    if (j.value("format", "") != "delpsc-counterexample")
+      throw InputError("counterexample", path, path + ": \"format\" must be \"delpsc-counterexample\"");
+    k.property = j.at("property").get<std::string>();
+    k.status = j.value("status", "open");
+    if (k.status != "open" && k.status != "fixed")
+      throw InputError("counterexample", path, path + ": \"status\" must be \"open\" or \"fixed\", got " + k.status);
+    k.input.family = j.at("family").get<std::string>();
+    k.input.seed = j.at("seed").get<std::uint64_t>();
+    k.input.params = j.at("params").get<ParamValues>();
+    const json& o = j.at("options");
+    k.options.lambda_rel = o.at("lambda_rel").get<double>();
+    k.options.halvings = o.at("halvings").get<int>();
+    k.options.max_vertices = o.at("max_vertices").get<long>();
+    k.options.time_limit_s = o.at("time_limit_s").get<double>();
+    k.options.check_determinism = o.at("check_determinism").get<bool>();
+    k.rc_params = j.value("rc_params", "");
+    for (const json& f : j.value("failures", json::array()))
+      if (f.value("property", "") == k.property) k.message = f.value("message", "");
+    k.psc_path = (std::filesystem::path(path).parent_path() / j.at("input").get<std::string>()).string();
+  } catch (const json::exception& e) {
+    throw InputError("counterexample", path, path + ": malformed counterexample (" + std::string(e.what()) + ")");
+  }
+  return k;
+}
+
+void set_rc_params(const std::string& path, const std::string& rc_params) {
+  json j = read_json(path);
+  j["rc_params"] = rc_params;
+  write_json(path, j);
+}
+
+bool add_to_manifest(const std::string& case_json_path, const std::string& manifest_path) {
+  const Counterexample k = read_counterexample(case_json_path);
+  json manifest = read_json(manifest_path);
+  const std::string name = std::filesystem::path(case_json_path).filename().string();
+  const std::string stem = name.substr(0, name.size() - std::string(".case.json").size());
+  for (const json& c : manifest.at("cases"))
+    if (c.value("name", "") == stem) return false;
+  const auto manifest_dir = std::filesystem::absolute(manifest_path).parent_path();
+  const std::string input =
+      std::filesystem::relative(std::filesystem::absolute(k.psc_path), manifest_dir).generic_string();
+  const bool about_topology = k.property == "homeomorphic" || k.property == "tbp-implies-homeomorphic";
+  json params = json::array();
+  for (int h = 0; h <= std::max(0, k.options.halvings); ++h) {
+    json checks = {"vertices", "manifold", "boundary"};
+    if (about_topology && h == k.options.halvings) checks.insert(checks.end(), {"topology", "tbp"});
+    params.push_back({{"name", "lambda" + std::to_string(h)},
+                      {"lambda_rel", k.options.lambda_rel / (1 << h)},
+                      {"time_limit_s", 2 * k.options.time_limit_s + 60},  // meshing and judging
+                      {"must_pass", checks}});
+  }
+  std::string note = "fuzz counterexample of " + k.property + " (" + k.status + "): " + k.message +
+                     " Reproduce: `" + generator_command(k.input) + "`; judge: `delpsc fuzz --replay " +
+                     std::filesystem::relative(std::filesystem::absolute(case_json_path), manifest_dir.parent_path())
+                         .generic_string() + "`";
+  if (!k.rc_params.empty()) note += "; RapidCheck: RC_PARAMS=\"" + k.rc_params + "\"";
+  manifest["cases"].push_back({{"name", stem},
+                               {"source", {{"file", input}}},
+                               {"tags", {"regression", "fuzz", "nightly"}},
+                               {"params", params},
+                               {"note", note}});
+  write_json(manifest_path, manifest);
+  return true;
+}
+
+ReplayResult replay_counterexample(const std::string& path) {
+  const Counterexample k = read_counterexample(path);
+  // The kept file, not the generator: a later change of a family must not
+  // silently change a regression case.
+  const FuzzOutcome outcome = run_fuzz_input(read_psc_json(k.psc_path), k.input, k.options);
+  ReplayResult r;
+  r.property_holds = !outcome.fails(k.property);
+  r.as_expected = r.property_holds == (k.status == "fixed");
+  std::string found;
+  for (const auto& f : outcome.failures)
+    if (f.property == k.property) found = f.message;
+  if (k.status == "open")
+    r.summary = r.property_holds ? k.property + " now holds on " + k.psc_path +
+                                       ": set \"status\": \"fixed\" in " + path + " so it stays fixed"
+                                 : k.property + " still fails (open): " + found;
+  else
+    r.summary = r.property_holds ? k.property + " holds (fixed)"
+                                 : "REGRESSION: " + k.property + " fails again on " + k.psc_path + ": " + found;
+  return r;
+}
+
+}  // namespace delpsc

@@ -1,0 +1,55 @@
+// A kept counterexample: the shrunk input (STEM.psc.json) and what is needed to
+// judge it again (STEM.case.json: the generator identity, the fuzz options,
+// the property that failed, its status and RapidCheck's RC_PARAMS string).
+// corpus/regression/ holds the kept ones; each is a ctest test
+// (`delpsc fuzz --replay`) and a case of the nightly report.
+#pragma once
+
+#include <string>
+
+#include "fuzz/fuzz.h"
+
+namespace delpsc {
+
+struct Counterexample {
+  GeneratorCase input;        // how the input was generated
+  std::string property;       // the property that failed
+  std::string message;        // its first finding when it was kept
+  FuzzOptions options;        // lambda sequence and budgets it was judged with
+  // "open": the property still fails (the replay expects the failure);
+  // "fixed": it holds now and must keep holding.
+  std::string status = "open";
+  std::string rc_params;      // RC_PARAMS="..." reproduce string, when RapidCheck found it
+  std::string psc_path;       // the input beside the .case.json
+};
+
+// Writes DIR/STEM.psc.json (the input) and DIR/STEM.case.json. STEM defaults
+// to fuzz-PROPERTY-FAMILY-sSEED-HASH (HASH of the reproduce command).
+// Returns the .case.json path. Both files are written atomically.
+std::string write_counterexample(const FuzzOutcome& outcome, const std::string& property,
+                                 const FuzzOptions& options, const std::string& dir,
+                                 const std::string& rc_params = "", const std::string& stem = "");
+
+// Reads a .case.json; throws InputError naming the file and the key.
+Counterexample read_counterexample(const std::string& case_json_path);
+
+// Records RapidCheck's reproduce string in an existing .case.json.
+void set_rc_params(const std::string& case_json_path, const std::string& rc_params);
+
+// Adds the counterexample to a corpus manifest as a case tagged "regression"
+// and "fuzz" (name = STEM; source = the .psc.json, relative to the manifest;
+// one parameter set per lambda of the recorded sequence, T1/T2 at each and
+// topology + tbp at the finest when the property is about homeomorphism).
+// Returns false, changing nothing, when a case of that name is there already.
+bool add_to_manifest(const std::string& case_json_path, const std::string& manifest_path);
+
+struct ReplayResult {
+  bool property_holds = false;
+  bool as_expected = false;   // holds when "fixed", still fails when "open"
+  std::string summary;        // one line a person can act on
+};
+
+// Judges the kept input again with the recorded options.
+ReplayResult replay_counterexample(const std::string& case_json_path);
+
+}  // namespace delpsc
