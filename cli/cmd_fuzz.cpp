@@ -161,7 +161,9 @@ int run_campaign(const FuzzArgs& a) {
     std::cout << "\n";
   }
   if (!paths.empty())
-    std::cout << "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test once committed)\n";
+    std::cout << (a.no_manifest ? "  keep one as a regression case with `delpsc fuzz --keep FILE.case.json`\n"
+                                : "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test "
+                                  "once committed)\n");
   return failed_cases == 0 ? kExitOk : kExitCheckFailed;
 }
 

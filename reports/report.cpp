@@ -148,12 +148,13 @@ json run_report(const ReportOptions& options) {
                   {"cases", records}};
   if (options.fuzz_minutes > 0) {
     // The campaign prints its figures (cases, cases per minute, failures by
-    // property, counterexample paths); the report keeps them as printed.
+    // property, counterexample paths); the report keeps them as printed. The
+    // report never edits the corpus: `delpsc fuzz --keep` takes one in.
     const std::string fuzz_dir = options.out_dir + "/fuzz";
     ChildLimits limits;
     limits.seconds = options.fuzz_minutes * 60 + 300;
     const ChildResult r = run_child({ctx.delpsc_binary, "fuzz", "--minutes", number_text(options.fuzz_minutes),
-                                     "--out", fuzz_dir},
+                                     "--out", fuzz_dir, "--no-manifest"},
                                     limits);
     results["fuzz"] = {{"outcome", r.describe()}, {"minutes", options.fuzz_minutes}, {"summary", r.out},
                        {"counterexamples_dir", fuzz_dir}};
