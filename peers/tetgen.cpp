@@ -92,7 +92,8 @@ PeerRun run(const std::vector<Point3>& points, const std::vector<Facet>& facets,
   std::ostringstream sw;
   // p: a PLC; Y: keep its surface; q: radius-edge bound; a: volume bound;
   // z: number from zero; Q: quiet.
-  sw << "-p" << (preserve_surface ? "Y" : "") << "q" << options.radius_edge;
+  // M: keep every input facet (no merging of coplanar ones).
+  sw << "-p" << (preserve_surface ? "Y" : "") << (options.merge_coplanar_facets ? "" : "M") << "q" << options.radius_edge;
   if (options.max_volume > 0) sw << "a" << options.max_volume;
   sw << "zQ";
   run.command = "tetgen " + sw.str() + " in.smesh";

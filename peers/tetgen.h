@@ -17,6 +17,14 @@ struct TetgenOptions {
   long memory_limit_mb = 8192;
   std::string binary = "tetgen";
   std::string workdir;            // where the .smesh and outputs go; "" = a fresh temp folder
+  // TetGen's default merges adjacent input facets it finds coplanar (within
+  // its -T tolerance) and puts its Steiner points on the merged facets, which
+  // on a curved input (fandisk, part) leaves them up to a few 1e-6 of the
+  // diagonal off the input triangles: a real deviation, not round-off (its
+  // .node file is written with 17 digits). false passes -M: every input
+  // triangle stays a facet, Steiner points lie on it to round-off, and the
+  // mesh gets more vertices (fandisk at lambda-rel 0.05: 28810, not 12056).
+  bool merge_coplanar_facets = true;
 };
 
 // Tetrahedralizes the PSC's input surface (every patch triangle a facet,

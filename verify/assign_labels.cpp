@@ -1,6 +1,7 @@
 // Foreign meshes (CGAL Mesh_3, TetGen): their labels mean nothing here, so
 // each cell is given to the input element it lies on, by geometry alone:
-// corners by position, edges to the nearest curve, triangles to the nearest
+// corners by position, edges to the curve both ends lie on (or, when the
+// mesh has none, edges joining consecutive vertices along a curve), triangles to the nearest
 // patch, tetrahedra to the volume containing their centroid.
 #include <algorithm>
 #include <cmath>
@@ -58,7 +59,13 @@ StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& i
     else ++corners_missing;
   }
 
-  // Edges: the file's own, or when it has none, the triangle edges lying on a curve.
+  // Edges: the file's own, or when it has none, the triangle (and tet)
+  // edges joining mesh vertices that are consecutive along a curve: the mesh
+  // vertices within tol of each curve, ordered by arc length (a closed curve
+  // wraps around). The chord between consecutive vertices of a coarse mesh of
+  // a curved curve may leave the curve by far more than tol, so no distance
+  // test on the chord; an edge across the curve joins vertices that are not
+  // consecutive and is left out.
   if (m.edges.empty() && ncurves > 0) {
     std::vector<std::array<int, 2>> cand;
     for (const auto& t : m.triangles)
@@ -68,17 +75,47 @@ StratifiedMesh assign_labels_by_geometry(const Psc& psc, const StratifiedMesh& i
         for (int j = i + 1; j < 4; ++j) cand.push_back(edge_key(t.v[i], t.v[j]));
     std::sort(cand.begin(), cand.end());
     cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    // Curves lie on patches: with triangles, only their vertices are looked at.
+    std::vector<int> used;
+    for (const auto& t : m.triangles) used.insert(used.end(), t.v.begin(), t.v.end());
+    if (m.triangles.empty())
+      for (const auto& e : cand) used.insert(used.end(), e.begin(), e.end());
+    std::sort(used.begin(), used.end());
+    used.erase(std::unique(used.begin(), used.end()), used.end());
+    // (curve, edge key) of every pair consecutive along a curve.
+    std::vector<std::pair<std::array<int, 2>, int>> along;
+    for (int c = 0; c < ncurves; ++c) {
+      const Curve& curve = psc.curves[c];
+      const double length = g.curve_length(c);
+      std::vector<std::pair<double, int>> on;  // (arc length, mesh vertex)
+      for (int v : used)
+        if (g.curve_distance(c, m.points[v]) <= tol) on.push_back({g.curve_parameter(c, m.points[v]), v});
+      if (!curve.closed && !curve.vertices.empty()) {
+        // The ends sit at 0 and at the full length, also where both are one corner (a loop).
+        const Point3& first = psc.vertices[curve.vertices.front()];
+        const Point3& last = psc.vertices[curve.vertices.back()];
+        for (auto& [t, v] : on) {
+          const Point3& p = m.points[v];
+          if (std::hypot(p[0] - first[0], p[1] - first[1], p[2] - first[2]) <= tol) t = 0;
+          if (std::hypot(p[0] - last[0], p[1] - last[1], p[2] - last[2]) <= tol) {
+            if (t == 0 && curve.vertices.front() == curve.vertices.back()) on.push_back({length, v});
+            else t = length;
+          }
+        }
+      }
+      std::sort(on.begin(), on.end());
+      for (size_t i = 1; i < on.size(); ++i)
+        if (on[i].second != on[i - 1].second) along.push_back({edge_key(on[i - 1].second, on[i].second), c});
+      if (curve.closed && on.size() > 2) along.push_back({edge_key(on.back().second, on.front().second), c});
+    }
+    std::sort(along.begin(), along.end());
     for (const auto& e : cand) {
-      const Point3& a = m.points[e[0]];
-      const Point3& b = m.points[e[1]];
-      const int c = curve_of(g, ncurves, a, b, tol);
-      // Both ends on a curve is not enough: the chord must run along it, not across.
-      if (c >= 0 && g.curve_distance(c, {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}) <=
-                        tol + 0.125 * std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]))
-        m.edges.push_back({e, c});
+      const auto it = std::lower_bound(along.begin(), along.end(), std::make_pair(e, -1));
+      if (it != along.end() && it->first == e) m.edges.push_back({e, it->second});
     }
     notes.push_back("the mesh has no edges: " + std::to_string(m.edges.size()) +
-                    " edges of its triangles and tetrahedra that lie on curves were taken as the curve meshes");
+                    " edges of its triangles and tetrahedra that join consecutive vertices along a curve were taken "
+                    "as the curve meshes");
   } else {
     int unassigned = 0;
     for (auto& e : m.edges) {

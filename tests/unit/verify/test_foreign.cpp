@@ -4,6 +4,7 @@
 // Also `delpsc verify` end to end on such a file.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,9 @@
 #include <sstream>
 
 #include "fixtures.h"
+#include "peers/tetgen.h"
+#include "psc/geometry.h"
+#include "psc/import_surface.h"
 #include "psc/mesh_io.h"
 #include "psc/psc_json.h"
 #include "verify/verify.h"
@@ -139,10 +143,83 @@ TEST(Foreign, CommandLine) {
   EXPECT_EQ(run_command(bin + " verify " + psc + " " + (dir.path / "missing.mesh").string(), &out), 2) << out;
 }
 
+// A flat disk bounded by a 60-gon (a closed curve), meshed as a foreign
+// file would be: a hexagon on the curve, no edges. The hexagon's sides leave
+// the curve by 0.134 of their length, yet they join consecutive vertices
+// along it, so they are the curve's mesh; the diagonals of a fan without a
+// center join vertices that are not consecutive and are not.
+Psc disk_psc() {
+  Psc psc;
+  Curve circle;
+  circle.closed = true;
+  Patch disk;
+  psc.vertices.push_back({0, 0, 0});
+  for (int i = 0; i < 60; ++i) {
+    const double t = 2 * M_PI * i / 60;
+    psc.vertices.push_back({std::cos(t), std::sin(t), 0});
+    circle.vertices.push_back(i + 1);
+    disk.triangles.push_back({0, i + 1, (i + 1) % 60 + 1});
+  }
+  psc.curves.push_back(circle);
+  psc.patches.push_back(disk);
+  return psc;
+}
+
+TEST(Foreign, CoarseChordsOfACurvedCurveAreItsEdges) {
+  const Psc psc = disk_psc();
+  StratifiedMesh m;
+  m.labels_trusted = false;
+  m.has_weights = false;
+  for (int k = 0; k < 6; ++k) m.points.push_back(psc.vertices[1 + 10 * k]);
+  m.point_dimension.assign(m.points.size(), -1);
+  // A fan from vertex 0: sides (0,1) ... (5,0) and diagonals (0,2), (0,3), (0,4).
+  for (int k = 1; k + 1 < 6; ++k) m.triangles.push_back({{0, k, k + 1}, 0});
+  const auto r = verify_mesh(psc, m);
+  for (const auto& chk : r.checks) {
+    if (chk.name != "tbp") {
+      EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << dump(chk);
+    }
+  }
+  bool six = false;
+  for (const auto& n : r.notes) six = six || n.find("no edges: 6 edges") != std::string::npos;
+  EXPECT_TRUE(six) << (r.notes.size() > 1 ? r.notes[1] : "");
+  // Without side (0, 1) (vertex 1 still meshed), the gap is named.
+  m.triangles = {{{1, 2, 3}, 0}, {{1, 3, 4}, 0}, {{1, 4, 5}, 0}, {{0, 4, 5}, 0}};
+  const auto broken = verify_mesh(psc, m);
+  EXPECT_EQ(broken.find("boundary")->count("curve-gap", "curve:0"), 1) << dump(*broken.find("boundary"));
+}
+
+// Why TetGen's output of part fails `vertices` at the default tolerance:
+// TetGen merges adjacent facets it finds coplanar and puts Steiner points on
+// the merged facets, off the (slightly curved) input triangles; with -M
+// (merge_coplanar_facets = false) they lie on the input to round-off.
+TEST(Foreign, TetgenSteinerPointsLeaveThePatchesOnlyWhereTetgenMergesFacets) {
+  const Psc psc = load_psc(std::string(DELPSC_CGAL_DATA) + "/part.off");
+  TetgenOptions options;
+  const double lambda = 0.05 * bounding_box(psc.vertices).diagonal();
+  options.max_volume = 8 * lambda * lambda * lambda / (9 * std::sqrt(3.0));
+  VerifyOptions v;
+  v.checks = {"vertices"};
+  const PeerRun merged = run_tetgen_on_psc(psc, options);
+  ASSERT_TRUE(merged.ok) << merged.message;
+  const auto a = verify_mesh(psc, merged.mesh, v).checks.at(0);
+  EXPECT_EQ(a.status, CheckStatus::Fail);
+  EXPECT_GT(a.count("vertex-off-patch"), 0) << dump(a);
+  EXPECT_GT(a.figure("max_patch_distance_rel"), 1e-6);
+  EXPECT_LT(a.figure("max_patch_distance_rel"), 1e-5);
+  options.merge_coplanar_facets = false;
+  const PeerRun kept = run_tetgen_on_psc(psc, options);
+  ASSERT_TRUE(kept.ok) << kept.message;
+  EXPECT_NE(kept.command.find("-pMq"), std::string::npos) << kept.command;
+  const auto b = verify_mesh(psc, kept.mesh, v).checks.at(0);
+  EXPECT_EQ(b.status, CheckStatus::Pass) << dump(b);
+  EXPECT_LT(b.figure("max_patch_distance_rel"), 1e-12);
+}
+
 // The real thing: CGAL Mesh_3 on fandisk and TetGen on part, run through
-// `delpsc peer`, judged by `delpsc verify`. TetGen's Steiner points on the
-// facets sit about 1.3e-6 diagonals off part's patches, so it is judged at
-// 1e-5 (the default 1e-6 names those vertices).
+// `delpsc peer`, judged by `delpsc verify`. TetGen's Steiner points on its
+// merged facets sit about 1.3e-6 diagonals off part's patches (see above),
+// so it is judged at 1e-5 (the default 1e-6 names those vertices).
 TEST(Foreign, CgalMesh3AndTetgenOutputsOnCadModels) {
   TempDir dir;
   const std::string bin = DELPSC_BINARY;
