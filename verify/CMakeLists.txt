@@ -14,7 +14,7 @@ add_library(delpsc_verify
   check_boundary.cpp
   check_topology.cpp
   check_tbp.cpp
-  power_walk.cpp
+  power_predicates.cpp
   check_quality.cpp
 )
 target_include_directories(delpsc_verify PUBLIC ${PROJECT_SOURCE_DIR})

@@ -7,13 +7,15 @@
 // The intersections are built as complexes from three kinds of crossing:
 //  b: an input edge crosses a Voronoi facet. Every input edge (of a patch
 //     triangle or a curve) is walked through the power diagram with exact
-//     signs (power_walk.cpp), so its cells and crossings are exact;
-//  c: a Voronoi edge crosses an input triangle (AABB tree, Epick's filtered
-//     exact do_intersect on the segment between the rounded orthocenters);
+//     signs (power_predicates.cpp), so its cells and crossings are exact;
+//  c: a Voronoi edge crosses an input triangle, decided exactly on the sites
+//     (power_predicates.cpp) for the triangles the rounded edge (between
+//     CGAL's rounded orthocenters) meets in the AABB tree and their neighbours;
 //  and the Voronoi vertices (orthocenters) inside each volume (ray parity).
 // A Voronoi facet F meets an input triangle T in a segment whose two ends are
 // b or c crossings (F n T is convex); a piece whose ends do not come in a
-// pair (rounding, or a degenerate position) leaves what it touches undecided.
+// pair (a degenerate position: a crossing on an input edge, counted in
+// boundary_crossings and walk_ties) leaves what it touches undecided.
 //
 // Decided, per Voronoi face of dimension k and element of dimension j:
 //  (1,2) a Voronoi edge meets a patch at most once;
@@ -52,7 +54,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "verify/context.h"
-#include "verify/power_walk.h"
+#include "verify/power_predicates.h"
 #include "verify/simplices.h"
 
 namespace delpsc {
@@ -253,13 +255,13 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   // bnode_first[e] + k.
   std::vector<int> walk_off(nedges + 1, 0), walk_cells;
   int walk_ties = 0, walk_stalls = 0;
+  auto site = [](VH v) {
+    const auto& p = v->point();
+    return PowerSite{p.point().x(), p.point().y(), p.point().z(), p.weight()};
+  };
   {
     std::vector<VH> adj;
     std::vector<PowerSite> sites;
-    auto site = [](VH v) {
-      const auto& p = v->point();
-      return PowerSite{p.point().x(), p.point().y(), p.point().z(), p.weight()};
-    };
     for (int e = 0; e < nedges; ++e) {
       const Point3& a = psc.vertices[edges.keys[e][0]];
       const Point3& b = psc.vertices[edges.keys[e][1]];
@@ -296,6 +298,11 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     int cnode_first;
   };
   std::vector<VFacet> vfacets;
+  std::vector<std::vector<int>> vertex_tris(npv);  // proper input triangles at each input vertex
+  for (int t = 0; t < ntris; ++t)
+    if (tri_proper[t])
+      for (int v : tri_verts[t]) vertex_tris[v].push_back(t);
+  int boundary_crossings = 0;
   std::vector<int> facet_of(static_cast<size_t>(ncells) * 4, -1);  // (cell, i) -> vfacet
   std::vector<std::set<std::array<int, 3>>> restricted_tris(psc.patches.size());
   std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_patch_hits;  // -> (patch, count)
@@ -317,17 +324,56 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     vf.c1 = nb->info();
     double scale = 1;
     std::vector<TriangleHit> th;
+    Point3 src = ortho[vf.c0], dir{0, 0, 0};
     if (!rt.is_infinite(nb)) {
-      const Point3 &a = ortho[vf.c0], &b = ortho[vf.c1];
-      scale = std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-      th = g.segment_triangle_hits(a, b);
+      const Point3& b = ortho[vf.c1];
+      dir = {b[0] - src[0], b[1] - src[1], b[2] - src[2]};
+      scale = std::hypot(dir[0], dir[1], dir[2]);
+      th = g.segment_triangle_hits(src, b);
     } else {
       const CGAL::Object d = rt.dual(Rt::Facet(c, i));
       if (const K::Ray_3* ray = CGAL::object_cast<K::Ray_3>(&d)) {
-        const auto dir = ray->to_vector();
-        th = g.ray_triangle_hits(ortho[vf.c0], {dir.x(), dir.y(), dir.z()});
+        const auto v = ray->to_vector();
+        const double len = std::sqrt(v.squared_length());
+        dir = {v.x() / len, v.y() / len, v.z() / len};
+        th = g.ray_triangle_hits(src, dir);
       }
     }
+    // The rounded edge's hits propose; the exact test decides, on them and on
+    // every triangle sharing a vertex with them (where rounding may have
+    // moved the crossing to a neighbour).
+    std::vector<int> cand;
+    for (const auto& h : th) {
+      const int t = tri_offset[h.patch] + h.triangle;
+      for (int v : tri_verts[t]) cand.insert(cand.end(), vertex_tris[v].begin(), vertex_tris[v].end());
+    }
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    PowerSite sp[3];
+    for (int j = 0, k = 0; j < 4; ++j)
+      if (j != i) sp[k++] = site(c->vertex(j));
+    const PowerSite s0 = site(c->vertex(i));
+    PowerSite s1v{};
+    const PowerSite* s1 = nullptr;
+    if (!rt.is_infinite(nb)) {
+      s1v = site(nb->vertex(nb->index(c)));
+      s1 = &s1v;
+    }
+    th.clear();
+    for (int t : cand) {
+      const auto& tv = tri_verts[t];
+      const auto x = voronoi_edge_meets_triangle(sp[0], sp[1], sp[2], s0, s1, psc.vertices[tv[0]], psc.vertices[tv[1]],
+                                                 psc.vertices[tv[2]]);
+      if (x.kind == EdgeTriangleCrossing::Miss) continue;
+      if (x.kind == EdgeTriangleCrossing::Boundary) ++boundary_crossings;
+      double along = 0;
+      for (int k = 0; k < 3; ++k) along += (x.x[k] - src[k]) * dir[k];
+      const double tt = !rt.is_infinite(nb) ? (scale > 0 ? along / (scale * scale) : 0) : along;
+      th.push_back({tri_patch[t], t - tri_offset[tri_patch[t]], tt});
+    }
+    std::sort(th.begin(), th.end(), [](const TriangleHit& a, const TriangleHit& b) {
+      return a.t != b.t ? a.t < b.t : (a.patch != b.patch ? a.patch < b.patch : a.triangle < b.triangle);
+    });
     vf.cnode_first = next_cnode;
     for (const auto& h : th) vf.hits.push_back({tri_offset[h.patch] + h.triangle, h.t});
     next_cnode += static_cast<int>(vf.hits.size());
@@ -930,6 +976,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                {"input_edge_walks", static_cast<double>(nedges)},
                {"facet_triangle_segments", static_cast<double>(segs.size())},
                {"walk_ties", static_cast<double>(walk_ties)},
+               {"boundary_crossings", static_cast<double>(boundary_crossings)},
                {"undecided_k2_j2", static_cast<double>(undecided_22)},
                {"undecided_k2_j3", static_cast<double>(undecided_23)},
                {"undecided_k3_j2", static_cast<double>(undecided_32)},
@@ -950,8 +997,8 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                       "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
                       "ends' volumes disagree with its crossings (a degenerate position, or the rounded orthocenters)");
   r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (2,3) (3,1) (3,2) (3,3) and P2, on complexes built from exact "
-                    "walks of every input edge through the power diagram and filtered-exact crossings of Voronoi edges "
-                    "(between rounded orthocenters) with input triangles");
+                    "walks of every input edge through the power diagram and exact crossings of Voronoi edges with input "
+                    "triangles; which volume holds a Voronoi vertex is decided by ray parity on the rounded orthocenter");
   return r;
 }
 
