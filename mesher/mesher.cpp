@@ -87,8 +87,7 @@ bool same_patches(const Hits& a, const Hits& b) {
 class Mesher {
  public:
   Mesher(const Psc& psc, const MeshParameters& params)
-      : psc_(psc), params_(params), inc_(derive_incidences(psc)), domain_(psc, inc_),
-        start_(Clock::now()) {
+      : psc_(psc), params_(params), start_(Clock::now()), inc_(derive_incidences(psc)), domain_(psc, inc_) {
     box_ = bounding_box(psc.vertices);
     diag_ = box_.diagonal();
     lambda_ = params.lambda > 0 ? params.lambda : params.lambda_rel * diag_;
@@ -184,9 +183,9 @@ class Mesher {
 
   const Psc& psc_;
   const MeshParameters& params_;
+  Clock::time_point start_;  // before the incidences and AABB trees: their building counts
   Incidences inc_;
   Domain domain_;
-  Clock::time_point start_;
   Box3 box_;
   double diag_ = 1, lambda_ = 1;
   std::string phase_ = "protection";
@@ -913,6 +912,7 @@ void Mesher::output() {
 
 MeshResult Mesher::run() {
   auto t0 = Clock::now();
+  result_.stats.seconds_setup = std::chrono::duration<double>(t0 - start_).count();
   auto lap = [&t0] {
     const auto t = Clock::now();
     const double s = std::chrono::duration<double>(t - t0).count();

@@ -72,11 +72,12 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"dropped_points", s.dropped_points},
         {"protecting_balls", s.protecting_balls}}},
       {"seconds",
-       {{"protection", s.seconds_protection},
+       {{"setup", s.seconds_setup},
+        {"protection", s.seconds_protection},
         {"surface", s.seconds_surface},
         {"volume", s.seconds_volume},
         {"output", s.seconds_output},
-        {"total", s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_output}}},
+        {"total", s.seconds_setup + s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_output}}},
       {"peak_memory_mib", peak_memory_mib()}};
 }
 

@@ -41,9 +41,18 @@ int label(const std::pair<A, B>& p) {
 CgalMesh3Options CgalMesh3Options::matched(double lambda, double rho0, double angle_deg) {
   CgalMesh3Options o;
   o.feature_angle_deg = angle_deg;
-  o.edge_size = o.facet_size = o.cell_size = lambda;
+  o.edge_size = kDelpscCurveEdge * lambda;
+  o.facet_size = lambda;
   o.facet_distance = lambda / 10;
+  o.facet_angle = 25;
+  o.cell_size = 0;
   o.cell_radius_edge = rho0;
+  return o;
+}
+
+CgalMesh3Options CgalMesh3Options::sized(double lambda, double rho0, double angle_deg) {
+  CgalMesh3Options o = matched(lambda, rho0, angle_deg);
+  o.cell_size = lambda;
   return o;
 }
 
@@ -88,6 +97,7 @@ PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options) {
   const auto start = std::chrono::steady_clock::now();
   Domain domain(poly);
   domain.detect_features(options.feature_angle_deg);
+  run.seconds_setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   namespace params = CGAL::parameters;
   Criteria criteria(params::edge_size = options.edge_size, params::facet_angle = options.facet_angle,
                     params::facet_size = options.facet_size, params::facet_distance = options.facet_distance,

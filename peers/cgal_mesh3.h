@@ -12,14 +12,26 @@ struct CgalMesh3Options {
   double feature_angle_deg = 60;  // detect_features, as delpsc import's --angle
   double edge_size = 0.1;         // length bound on feature edges (absolute units)
   double facet_size = 0.1;        // radius bound of surface Delaunay balls
-  double facet_distance = 0.01;   // centre-to-surface distance bound
-  double facet_angle = 25;        // degrees
-  double cell_size = 0.1;         // circumradius bound of tetrahedra
+  double facet_distance = 0.01;   // centre-to-surface distance bound (0: none)
+  double facet_angle = 25;        // degrees (0: none)
+  double cell_size = 0.1;         // circumradius bound of tetrahedra (0: none)
   double cell_radius_edge = 2.0;  // radius-edge ratio bound (rho0)
-  // Sizes as DelPSC's lambda and rho0 set them: every size = lambda,
-  // distance = lambda / 10.
+  // CGAL's counterpart of DelPSC(D, lambda, rho0): facet_size = lambda (both
+  // bound the radius of surface Delaunay balls, DelPSC's size(t, sigma));
+  // edge_size = kDelpscCurveEdge * lambda, the longest curve edge DelPSC's
+  // protection makes (ball spacing 1.3 h, h <= 0.9 * 0.6 lambda);
+  // cell_radius_edge = rho0; no cell size, as DelPSC's Mesh3Complex has none.
+  // facet_distance = lambda / 10 and facet_angle = 25 stay: they stand in for
+  // the Disk Condition (without the distance bound CGAL's fandisk at
+  // lambda-rel 0.05 has a non-manifold patch).
   static CgalMesh3Options matched(double lambda, double rho0, double angle_deg = 60);
+  // matched() plus cell_size = lambda: many more (cheap) interior vertices
+  // than DelPSC's radius-edge-only Mesh3Complex ever makes.
+  static CgalMesh3Options sized(double lambda, double rho0, double angle_deg = 60);
 };
+
+// DelPSC's longest curve edge at size bound lambda, in units of lambda.
+inline constexpr double kDelpscCurveEdge = 0.7;
 
 // The PSC must bound exactly one volume with a closed surface (the domain
 // needs an inside); otherwise ok = false with the reason.

@@ -15,6 +15,7 @@ struct PeerRun {
   bool ok = false;
   std::string message;   // why not ok ("timed out after 60 s", TetGen's words, ...)
   double seconds = 0;    // wall clock of the meshing itself
+  double seconds_setup = 0;  // of which: building the tool's domain (CGAL: AABB tree, detect_features)
   long peak_rss_kb = 0;
   // labels_trusted = false and has_weights = false: the checkers assign
   // cells to elements by geometry. Triangle labels are the tool's best guess.

@@ -87,6 +87,12 @@ json quality_of(const json& verify, double rho) {
   return q;
 }
 
+// How the peers' sizes follow lambda (also in reports/README.md).
+const char* const kCriteriaNote =
+    "criteria: delpsc = DelPSC(D, lambda, rho0); cgal = Mesh_3 with facet_size lambda, edge_size 0.7 lambda\n"
+    "  (DelPSC's curve spacing), facet_angle 25, facet_distance lambda/10, cell_radius_edge rho0 and no cell size,\n"
+    "  as DelPSC has none; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n";
+
 json verdicts_of(const json& verify) {
   json v = json::object();
   if (verify.is_null() || !verify.contains("checks")) return v;
@@ -100,8 +106,8 @@ json run_bench(const BenchOptions& options) {
   if (options.out_dir.empty()) throw InputError("bench-output", "-o", "the benchmark needs an output folder (-o DIR)");
   if (options.repeats < 1) throw InputError("bench-repeats", "--repeats", "--repeats must be at least 1");
   for (const std::string& t : options.tools)
-    if (t != "delpsc" && t != "tetgen" && t != "tetgen-surface" && t != "cgal")
-      throw InputError("bench-tool", t, "unknown tool '" + t + "' (delpsc, tetgen, tetgen-surface, cgal)");
+    if (t != "delpsc" && t != "tetgen" && t != "tetgen-surface" && t != "cgal" && t != "cgal-sized")
+      throw InputError("bench-tool", t, "unknown tool '" + t + "' (delpsc, tetgen, tetgen-surface, cgal, cgal-sized)");
   const Manifest manifest = read_manifest(options.manifest);
   make_dirs(options.out_dir);
   RunContext ctx;
@@ -232,7 +238,10 @@ std::string bench_table(const json& bench) {
     << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "mindih" << std::setw(8) << ">rho"
     << std::setw(9) << "hausd" << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
   for (const json& r : bench["rows"]) {
-    t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << r.value("lambda_rel", 0.0) << std::setw(16)
+    // The lambda as written on the command line (0.015, not the 0.01 a
+    // fixed precision left over from the previous row would print).
+    t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << number_text(r.value("lambda_rel", 0.0))
+      << std::setw(16)
       << r.value("tool", "") << std::right << std::fixed;
     if (r.value("status", "") != "ok") {
       t << "  " << r.value("status", "") << "\n";
@@ -253,6 +262,7 @@ std::string bench_table(const json& bench) {
       for (const auto& [check, status] : r["verify"].items()) t << check << ":" << status.get<std::string>() << " ";
     t << "\n";
   }
+  t << kCriteriaNote;
   return t.str();
 }
 

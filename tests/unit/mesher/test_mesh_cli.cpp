@@ -46,6 +46,13 @@ TEST(MeshCommand, MeshesACubeTwiceIdentically) {
     EXPECT_EQ(j["status"], "ok");
     EXPECT_GT(j["counts"]["tetrahedra"].get<long>(), 0);
     EXPECT_EQ(j["counts"]["corners"].get<long>(), 8);
+    // The total is the sum of its phases, building the AABB trees included.
+    const auto& sec = j["seconds"];
+    ASSERT_TRUE(sec.contains("setup"));
+    EXPECT_GT(sec["setup"].get<double>(), 0);
+    double sum = 0;
+    for (const char* phase : {"setup", "protection", "surface", "volume", "output"}) sum += sec[phase].get<double>();
+    EXPECT_NEAR(sec["total"].get<double>(), sum, 1e-9);
     std::remove(a.c_str());
     std::remove(b.c_str());
     std::remove(rep.c_str());

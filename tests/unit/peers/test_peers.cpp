@@ -56,6 +56,29 @@ TEST(CgalMesh3, MeshesTheCubeWithFeatures) {
   for (const Point3& p : run.mesh.points) EXPECT_TRUE(inside_unit_cube(p));
 }
 
+// The bench's "cgal" has no cell size (DelPSC has none); "cgal-sized" adds
+// one, which fills the volume with vertices.
+TEST(CgalMesh3, MatchedCriteriaAreDelpscsOnly) {
+  const CgalMesh3Options m = CgalMesh3Options::matched(0.2, 2.5, 40);
+  EXPECT_DOUBLE_EQ(m.facet_size, 0.2);
+  EXPECT_DOUBLE_EQ(m.edge_size, kDelpscCurveEdge * 0.2);
+  EXPECT_DOUBLE_EQ(m.cell_radius_edge, 2.5);
+  EXPECT_DOUBLE_EQ(m.feature_angle_deg, 40);
+  EXPECT_DOUBLE_EQ(m.facet_angle, 25);
+  EXPECT_DOUBLE_EQ(m.facet_distance, 0.02);
+  EXPECT_EQ(m.cell_size, 0);
+  const CgalMesh3Options s = CgalMesh3Options::sized(0.2, 2.5, 40);
+  EXPECT_DOUBLE_EQ(s.facet_size, 0.2);
+  EXPECT_DOUBLE_EQ(s.edge_size, m.edge_size);
+  EXPECT_DOUBLE_EQ(s.cell_size, 0.2);
+  const PeerRun a = run_cgal_mesh3(testing::unit_cube_psc(), m);
+  const PeerRun b = run_cgal_mesh3(testing::unit_cube_psc(), s);
+  ASSERT_TRUE(a.ok && b.ok) << a.message << b.message;
+  EXPECT_GT(b.mesh.points.size(), a.mesh.points.size() + 10) << "cell_size should add interior vertices";
+  EXPECT_GE(a.seconds_setup, 0);
+  EXPECT_LE(a.seconds_setup, a.seconds);
+}
+
 TEST(CgalMesh3, RefusesAnOpenSurface) {
   Psc open = testing::unit_cube_psc();
   open.volumes.clear();

@@ -1,0 +1,38 @@
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+
+#include "reports/bench.h"
+
+namespace delpsc {
+namespace {
+
+nlohmann::json row(const std::string& tool, double lambda_rel) {
+  return {{"case", "fandisk"},       {"lambda_rel", lambda_rel}, {"tool", tool},          {"status", "ok"},
+          {"vertices", 4000},        {"tetrahedra", 12000},      {"mesh_seconds", 0.4567}, {"peak_rss_kb", 40000.0},
+          {"vertices_per_second", 8758.5}, {"kb_per_vertex", 10.0}};
+}
+
+// Every row shows its own lambda in full: the fixed precision of a previous
+// row's numbers must not leak into the next row's lambda (0.015 as 0.01).
+TEST(BenchTable, LambdaColumnKeepsItsDigits) {
+  nlohmann::json bench = {{"rows", {row("delpsc", 0.015), row("cgal", 0.015), row("delpsc", 0.0075)}}};
+  const std::string table = bench_table(bench);
+  std::istringstream lines(table);
+  std::string line;
+  std::getline(lines, line);  // header
+  int rows = 0;
+  while (std::getline(lines, line) && line.rfind("fandisk", 0) == 0) {
+    std::istringstream words(line);
+    std::string name, lambda;
+    words >> name >> lambda;
+    EXPECT_EQ(lambda, rows < 2 ? "0.015" : "0.0075") << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3) << table;
+  EXPECT_NE(table.find("criteria:"), std::string::npos) << "the table says how the peers' sizes follow lambda";
+}
+
+}  // namespace
+}  // namespace delpsc
