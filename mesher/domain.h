@@ -16,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "mesher/protection.h"
+#include "mesher/triangle_grid.h"
 #include "psc/incidence.h"
 #include "psc/psc.h"
 
@@ -61,6 +62,36 @@ class Domain final : public SizingOracle {
   }
 
   const TriTree& tree() const { return tri_tree_; }
+
+  // Lists the input triangles in a grid of the given cell side (about the
+  // length of the segments segment_hits() will see).
+  void build_grid(double cell) { grid_.build(tris_, cell); }
+
+  // Where a segment meets the input triangles: (point, triangle) pairs, both
+  // ends of a segment-shaped intersection; the AABB tree's answers. Short
+  // segments are tested against the grid's candidates, long ones (or all of
+  // them before build_grid()) go down the tree.
+  void segment_hits(const K::Segment_3& s, std::vector<std::pair<P3, int>>& points) const {
+    auto add = [&points](const auto& x, int tri) {
+      if (!x) return;
+      if (const P3* p = boost::get<P3>(&*x)) {
+        points.emplace_back(*p, tri);
+      } else if (const K::Segment_3* q = boost::get<K::Segment_3>(&*x)) {
+        points.emplace_back(q->source(), tri);
+        points.emplace_back(q->target(), tri);
+      }
+    };
+    if (!grid_.empty() && grid_.candidates(s.bbox(), candidates_)) {
+      const K k;
+      for (int t : candidates_)
+        if (k.do_intersect_3_object()(s, tris_[t])) add(k.intersect_3_object()(s, tris_[t]), t);
+      return;
+    }
+    if (!tri_tree_.do_intersect(s)) return;
+    std::vector<TriTree::Intersection_and_primitive_id<K::Segment_3>::Type> hits;
+    tri_tree_.all_intersections(s, std::back_inserter(hits));
+    for (const auto& h : hits) add(boost::optional<decltype(h.first)>(h.first), tri_index(h.second));
+  }
   int tri_index(TriIt it) const { return static_cast<int>(it - tris_.begin()); }
   int tri_patch(int tri) const { return tri_patch_[tri]; }
   const K::Triangle_3& triangle(int tri) const { return tris_[tri]; }
@@ -137,6 +168,8 @@ class Domain final : public SizingOracle {
   std::vector<int> seg_curve_;
   TriTree tri_tree_;
   SegTree seg_tree_;
+  TriangleGrid grid_;
+  mutable std::vector<int> candidates_;  // scratch of segment_hits()
 };
 
 }  // namespace delpsc::mesher

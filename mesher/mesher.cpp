@@ -40,6 +40,10 @@ struct VertexId { int id = -1; };
 struct CellLabel {
   int id = -2;
   long stamp = -1;  // marks cells already visited in one star walk
+  // Bit i: the facet opposite vertex i may be restricted (set whenever it
+  // becomes so, on both of its cells; never cleared while the cell lives),
+  // so only these facets need a look in the table.
+  unsigned char maybe_restricted = 0;
   bool has_ortho = false;
   K::Point_3 ortho;
 };
@@ -92,6 +96,8 @@ class Mesher {
     diag_ = box_.diagonal();
     lambda_ = params.lambda > 0 ? params.lambda : params.lambda_rel * diag_;
     result_.stats.lambda = lambda_;
+    // Voronoi edges near the surface are about lambda long.
+    domain_.build_grid(lambda_);
   }
 
   MeshResult run();
@@ -211,8 +217,12 @@ class Mesher {
     }
   };
   std::unordered_map<Key, Entry, KeyHash> restricted_;
+  void erase_restricted(std::unordered_map<Key, Entry, KeyHash>::iterator it);
+  // Per vertex: the keys of the restricted facets through it (its umbrella).
+  std::vector<std::vector<Key>> umbrella_keys_;
   bool surface_changed_ = false;
   std::vector<CH> star_;
+  mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
   long stamp_ = 0;
   std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
@@ -237,9 +247,9 @@ Hits Mesher::restrict_facet(const Facet& f) const {
     if (j != i && c->vertex(j)->info().id < p->info().id) p = c->vertex(j);
   const P3 pp = p->point().point();
   const double w2 = p->point().weight();
-  std::vector<Domain::TriTree::Intersection_and_primitive_id<K::Segment_3>::Type> seg_hits;
   std::vector<Domain::TriTree::Intersection_and_primitive_id<K::Ray_3>::Type> ray_hits;
-  std::vector<std::pair<P3, int>> points;
+  std::vector<std::pair<P3, int>>& points = points_;
+  points.clear();
   auto collect = [&](const auto& list) {
     for (const auto& h : list) {
       const int tri = domain_.tri_index(h.second);
@@ -257,9 +267,8 @@ Hits Mesher::restrict_facet(const Facet& f) const {
     P3 a = ortho(c), b = ortho(n);
     if (b < a) std::swap(a, b);  // one direction whatever the cell order
     const K::Segment_3 seg(a, b);
-    if (seg.is_degenerate() || !domain_.tree().do_intersect(seg)) return hits;
-    domain_.tree().all_intersections(seg, std::back_inserter(seg_hits));
-    collect(seg_hits);
+    if (seg.is_degenerate()) return hits;
+    domain_.segment_hits(seg, points);
   } else {
     // A hull facet: its dual is a ray leaving the hull.
     const int j = c->index(n);
@@ -316,9 +325,23 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   if (h.empty()) return;
   for (const Hit& x : h)
     if (x.size > lambda_) size_queue_.push({x.size, k});
-  Entry& e = restricted_[k];
-  e.hits = std::move(h);
-  e.cell = f.first;
+  auto [it, fresh] = restricted_.try_emplace(k);
+  if (fresh)
+    for (int v : k) umbrella_keys_[v].push_back(k);
+  it->second.hits = std::move(h);
+  it->second.cell = f.first;
+  f.first->info().maybe_restricted |= static_cast<unsigned char>(1u << f.second);
+  const CH n = f.first->neighbor(f.second);
+  n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(f.first));
+}
+
+void Mesher::erase_restricted(std::unordered_map<Key, Entry, KeyHash>::iterator it) {
+  for (int v : it->first) {
+    auto& keys = umbrella_keys_[v];
+    auto at = std::find(keys.begin(), keys.end(), it->first);
+    if (at != keys.end()) *at = keys.back(), keys.pop_back();
+  }
+  restricted_.erase(it);
 }
 
 VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
@@ -327,18 +350,20 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
   OldFacets old;
   for (CH c : cells)
     for (int i = 0; i < 4; ++i) {
+      if (!((c->info().maybe_restricted >> i) & 1)) continue;
       const Facet f(c, i);
       if (!finite_facet(f)) continue;
       const Key k = key_of(f);
       auto it = restricted_.find(k);
       if (it != restricted_.end()) {
         old.emplace_back(k, std::move(it->second.hits));
-        restricted_.erase(it);
+        erase_restricted(it);
       }
     }
   const int id = add_record(rec);
   in_dirty_.push_back(false);
   dc_attempts_.push_back(0);
+  umbrella_keys_.emplace_back();
   VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first,
                             boundary.second);
   v->info().id = id;
@@ -386,6 +411,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   starved_.clear();
   in_dirty_.clear();
   dc_attempts_.clear();
+  umbrella_keys_.clear();
   size_queue_ = {};
   ++result_.stats.rebuilds;
   // Far-away box: every dual near the domain is a segment.
@@ -473,6 +499,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
     if (r.vh == VH()) r.dim = -1;
   in_dirty_.assign(records_.size(), false);
   dc_attempts_.assign(records_.size(), 0);
+  umbrella_keys_.assign(records_.size(), {});
   for (auto it = rt_.finite_facets_begin(); it != rt_.finite_facets_end(); ++it)
     store_facet(*it, nullptr, nullptr);
   for (size_t i = 0; i < records_.size(); ++i) mark_dirty(static_cast<int>(i));
@@ -507,12 +534,10 @@ bool Mesher::near_protecting_ball(const Point3& x) const {
 
 std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
   std::vector<UmbrellaTriangle> umb;
-  std::vector<Facet> facets;
-  rt_.finite_incident_facets(records_[v].vh, std::back_inserter(facets));
-  std::vector<Key> keys;
-  for (const Facet& f : facets) keys.push_back(key_of(f));
+  // The restricted facets through v, in key order (a fixed order for the
+  // Disk Condition's verdict).
+  std::vector<Key> keys = umbrella_keys_[v];
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   for (const Key& k : keys) {
     auto it = restricted_.find(k);
     if (it == restricted_.end()) continue;
@@ -737,7 +762,7 @@ void Mesher::label_cells() {
       for (int i = 0; i < 4; ++i) {
         CH b = a->neighbor(i);
         if (rt_.is_infinite(b) || b->info().id != -2) continue;
-        if (restricted_.count(key_of(Facet(a, i)))) continue;
+        if (((a->info().maybe_restricted >> i) & 1) && restricted_.count(key_of(Facet(a, i)))) continue;
         b->info().id = label;
         stack.push_back(b);
       }
@@ -803,9 +828,12 @@ bool Mesher::mesh3(bool* surface_changed) {
     // one on its boundary changes when o is in its surface Delaunay ball.
     bool encroach = false;
     for (const Facet& f : ifacets)
-      if (finite_facet(f) && restricted_.count(key_of(f))) { encroach = true; break; }
+      if (((f.first->info().maybe_restricted >> f.second) & 1) && finite_facet(f) && restricted_.count(key_of(f))) {
+        encroach = true;
+        break;
+      }
     for (size_t i = 0; !encroach && i < bfacets.size(); ++i) {
-      if (!finite_facet(bfacets[i])) continue;
+      if (!((bfacets[i].first->info().maybe_restricted >> bfacets[i].second) & 1) || !finite_facet(bfacets[i])) continue;
       auto it = restricted_.find(key_of(bfacets[i]));
       if (it == restricted_.end()) continue;
       for (const Hit& h : it->second.hits)

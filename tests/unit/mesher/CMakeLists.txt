@@ -11,3 +11,6 @@ delpsc_add_gtest(test_mesher_inputs LABELS unit
 delpsc_add_gtest(test_mesher_slow LABELS slow
   SOURCES test_mesher_slow.cpp mesh_checks.cpp
   LIBS delpsc_mesher)
+delpsc_add_gtest(test_triangle_grid LABELS unit
+  SOURCES test_triangle_grid.cpp
+  LIBS delpsc_mesher CGAL::CGAL)

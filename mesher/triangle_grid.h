@@ -1,0 +1,128 @@
+// A uniform grid over the input triangles, for the many short segments the
+// mesher tests against the input (the Voronoi edges dual to the facets of a
+// new star, about lambda long): the candidates are the triangles listed in
+// the cells the segment's box meets, a few bounding-box comparisons instead
+// of a walk down the AABB tree. The caller then tests the candidates exactly,
+// so the answers are the AABB tree's, bit for bit. Internal header (CGAL
+// types): included by domain.h only.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace delpsc::mesher {
+
+class TriangleGrid {
+ public:
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+  TriangleGrid() = default;
+
+  // Cells of side `cell` (grown until there are at most max_cells of them)
+  // over the triangles' bounding box. A triangle is listed in every cell
+  // whose box, widened by a hundredth of a side, it meets (exact test), so
+  // that rounding in the cell index of a query point cannot lose it.
+  void build(const std::vector<K::Triangle_3>& tris, double cell, long max_cells = 1L << 20) {
+    boxes_.clear();
+    start_.clear();
+    list_.clear();
+    stamp_.assign(tris.size(), 0);
+    round_ = 0;
+    if (tris.empty() || !(cell > 0)) return;
+    CGAL::Bbox_3 all = tris.front().bbox();
+    for (const auto& t : tris) {
+      boxes_.push_back(t.bbox());
+      all += boxes_.back();
+    }
+    double lo[3] = {all.xmin(), all.ymin(), all.zmin()}, hi[3] = {all.xmax(), all.ymax(), all.zmax()};
+    h_ = cell;
+    for (;;) {
+      long total = 1;
+      for (int d = 0; d < 3; ++d) {
+        n_[d] = std::max(1L, static_cast<long>(std::ceil((hi[d] - lo[d]) / h_)) + 1);
+        total *= n_[d];
+        if (total > max_cells) break;
+      }
+      if (total <= max_cells) break;
+      h_ *= 1.25;
+    }
+    for (int d = 0; d < 3; ++d) o_[d] = lo[d] - 0.5 * h_;
+    // Two passes over the same (triangle, cell) pairs: count, then fill.
+    const long cells = n_[0] * n_[1] * n_[2];
+    std::vector<uint32_t> count(cells + 1, 0);
+    std::vector<std::pair<long, int>> pairs;
+    for (size_t i = 0; i < tris.size(); ++i) {
+      long a[3], b[3];
+      range(boxes_[i], a, b);
+      for (long x = a[0]; x <= b[0]; ++x)
+        for (long y = a[1]; y <= b[1]; ++y)
+          for (long z = a[2]; z <= b[2]; ++z) {
+            const double m = 0.01 * h_;
+            const CGAL::Bbox_3 cb(o_[0] + x * h_ - m, o_[1] + y * h_ - m, o_[2] + z * h_ - m,
+                                  o_[0] + (x + 1) * h_ + m, o_[1] + (y + 1) * h_ + m, o_[2] + (z + 1) * h_ + m);
+            const bool small = a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+            if (small || CGAL::do_intersect(tris[i], cb)) pairs.push_back({index(x, y, z), static_cast<int>(i)});
+          }
+    }
+    for (const auto& [c, t] : pairs) ++count[c + 1];
+    for (long c = 0; c < cells; ++c) count[c + 1] += count[c];
+    start_ = count;
+    list_.resize(pairs.size());
+    for (const auto& [c, t] : pairs) list_[count[c]++] = t;  // ascending triangle ids per cell
+  }
+
+  bool empty() const { return start_.empty(); }
+
+  // The triangles (ascending ids) whose box meets `box`, in `out`; false
+  // (and nothing in `out`) when `box` spans more than max_cells cells, for
+  // which the AABB tree is the better tool.
+  bool candidates(const CGAL::Bbox_3& box, std::vector<int>& out, long max_cells = 64) const {
+    out.clear();
+    if (empty()) return true;
+    long a[3], b[3];
+    range(box, a, b);
+    if ((b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1) > max_cells) return false;
+    if (++round_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), round_ = 1;
+    for (long x = a[0]; x <= b[0]; ++x)
+      for (long y = a[1]; y <= b[1]; ++y)
+        for (long z = a[2]; z <= b[2]; ++z) {
+          const long c = index(x, y, z);
+          for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
+            const int t = list_[k];
+            if (stamp_[t] == round_) continue;
+            stamp_[t] = round_;
+            if (CGAL::do_overlap(boxes_[t], box)) out.push_back(t);
+          }
+        }
+    std::sort(out.begin(), out.end());
+    return true;
+  }
+
+ private:
+  long index(long x, long y, long z) const { return (x * n_[1] + y) * n_[2] + z; }
+  // The cells a box meets, clamped to the grid.
+  void range(const CGAL::Bbox_3& box, long a[3], long b[3]) const {
+    const double lo[3] = {box.xmin(), box.ymin(), box.zmin()}, hi[3] = {box.xmax(), box.ymax(), box.zmax()};
+    for (int d = 0; d < 3; ++d) {
+      const double u = std::floor((lo[d] - o_[d]) / h_), v = std::floor((hi[d] - o_[d]) / h_);
+      a[d] = static_cast<long>(std::clamp(u, 0.0, static_cast<double>(n_[d] - 1)));
+      b[d] = static_cast<long>(std::clamp(v, 0.0, static_cast<double>(n_[d] - 1)));
+    }
+  }
+
+  double h_ = 1;
+  double o_[3] = {0, 0, 0};
+  long n_[3] = {1, 1, 1};
+  std::vector<CGAL::Bbox_3> boxes_;
+  std::vector<uint32_t> start_;  // cell c lists list_[start_[c] .. start_[c + 1])
+  std::vector<int> list_;
+  mutable std::vector<uint32_t> stamp_;  // per triangle: last query that listed it
+  mutable uint32_t round_ = 0;
+};
+
+}  // namespace delpsc::mesher
