@@ -11,7 +11,8 @@
 //  c: a Voronoi edge crosses an input triangle, decided exactly on the sites
 //     (power_predicates.cpp) for the triangles the rounded edge (between
 //     CGAL's rounded orthocenters) meets in the AABB tree and their neighbours;
-//  and the Voronoi vertices (orthocenters) inside each volume (ray parity).
+//  and the volume of each Voronoi vertex, walked in from the rays' far ends
+//  (outside every volume) through the exact crossings of Voronoi edges.
 // A Voronoi facet F meets an input triangle T in a segment whose two ends are
 // b or c crossings (F n T is convex); a piece whose ends do not come in a
 // pair (a degenerate position: a crossing on an input edge, counted in
@@ -186,17 +187,11 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   // Cells (Voronoi vertices): an index each, the orthocenter and its volume.
   int ncells = 0;
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) c->info() = ncells++;
-  std::vector<int> cell_volume(ncells, -1);
   std::vector<Point3> ortho(ncells, Point3{0, 0, 0});
+  std::vector<CH> cell_of(ncells);
+  for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) cell_of[c->info()] = c;
   std::map<std::array<int, 4>, int> restricted_tets;  // sorted tet -> volume
-  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
-    ortho[c->info()] = pl(rt.dual(c));
-    const int vol = nvol == 0 ? -1 : g.volume_containing(ortho[c->info()]);
-    cell_volume[c->info()] = vol;
-    if (vol >= 0)
-      restricted_tets[sorted_key(std::array<int, 4>{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
-                                                     c->vertex(3)->info()})] = vol;
-  }
+  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) ortho[c->info()] = pl(rt.dual(c));
 
   // The input as a complex: triangles (global ids), edges (with the
   // triangles using them; curve edges too), vertices.
@@ -296,6 +291,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     int c0, c1;  // cell indices at its ends (c0 finite; c1 the infinite cell for a ray)
     std::vector<std::pair<int, double>> hits;  // (global triangle, t from c0), by t
     int cnode_first;
+    double merge;  // crossings of one patch closer than this in t are one (through a shared edge or vertex)
   };
   std::vector<VFacet> vfacets;
   std::vector<std::vector<int>> vertex_tris(npv);  // proper input triangles at each input vertex
@@ -381,10 +377,88 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     facet_of[static_cast<size_t>(c->info()) * 4 + i] = id;
     facet_of[static_cast<size_t>(nb->info()) * 4 + nb->index(c)] = id;
 
+    vf.merge = 1e-12 * g.diagonal() / (scale > 0 ? scale : 1);
+    vfacets.push_back(std::move(vf));
+  }
+
+  // The volume of each Voronoi vertex, exactly: every volume is bounded, so a
+  // ray's far end is outside all of them; walking a Voronoi edge, the volume
+  // changes at each (exact) crossing of a patch from one of its sides to the
+  // other. Rays label the cells they start from, and a breadth-first walk
+  // over the Voronoi edges labels the rest. A cell reached with two labels
+  // (a degenerate crossing) keeps the first, and the edge's pieces are then
+  // undecided (its ends disagree with its crossings).
+  std::vector<int> cell_volume(ncells, -1);
+  int label_conflicts = 0;
+  if (nvol > 0) {
+    // The crossings of a Voronoi edge in order from c0, one per patch where several triangles meet.
+    auto crossings = [&](const VFacet& vf) {
+      std::vector<std::pair<double, int>> x;  // (t, patch)
+      for (const auto& [t, tt] : vf.hits) x.push_back({tt, tri_patch[t]});
+      std::sort(x.begin(), x.end());
+      std::vector<std::pair<double, int>> out;
+      for (const auto& h : x) {
+        bool dup = false;
+        for (auto it = out.rbegin(); it != out.rend() && h.first - it->first <= vf.merge; ++it) dup = dup || it->second == h.second;
+        if (!dup) out.push_back(h);
+      }
+      return out;
+    };
+    auto across = [&](int label, int patch) {
+      const auto& sides = psc.patches[patch].volumes;
+      return label == sides[0] ? sides[1] : label == sides[1] ? sides[0] : label;
+    };
+    std::vector<char> known(ncells, 0);
+    std::vector<int> queue;
+    auto assign = [&](int cell, int label) {
+      if (known[cell]) {
+        label_conflicts += cell_volume[cell] != label;
+        return;
+      }
+      known[cell] = 1;
+      cell_volume[cell] = label;
+      queue.push_back(cell);
+    };
+    for (const auto& vf : vfacets)
+      if (rt.is_infinite(cell_of[vf.c1])) {
+        const auto x = crossings(vf);
+        int label = -1;
+        for (auto it = x.rbegin(); it != x.rend(); ++it) label = across(label, it->second);
+        assign(vf.c0, label);
+      }
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const int cell = queue[qi];
+      for (int i = 0; i < 4; ++i) {
+        const int f = facet_of[static_cast<size_t>(cell) * 4 + i];
+        if (f < 0) continue;
+        const VFacet& vf = vfacets[f];
+        const int other = vf.c0 == cell ? vf.c1 : vf.c0;
+        if (rt.is_infinite(cell_of[other])) continue;
+        const auto x = crossings(vf);
+        int label = cell_volume[cell];
+        if (vf.c0 == cell)
+          for (const auto& h : x) label = across(label, h.second);
+        else
+          for (auto it = x.rbegin(); it != x.rend(); ++it) label = across(label, it->second);
+        assign(other, label);
+      }
+    }
+    // Cells no walk reached (none when the diagram is connected): ray parity.
+    for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c)
+      if (!known[c->info()]) cell_volume[c->info()] = g.volume_containing(ortho[c->info()]);
+  }
+  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
+    const int vol = cell_volume[c->info()];
+    if (vol >= 0)
+      restricted_tets[sorted_key(std::array<int, 4>{c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(),
+                                                     c->vertex(3)->info()})] = vol;
+  }
+
+  for (const auto& vf : vfacets) {
     // Crossings per patch, merged where the edge passes through a shared triangle edge or vertex.
     std::map<int, std::vector<double>> per_patch_t;
-    for (const auto& h : th) per_patch_t[h.patch].push_back(h.t);
-    const double merge = 1e-12 * g.diagonal() / (scale > 0 ? scale : 1);
+    for (const auto& [t, tt] : vf.hits) per_patch_t[tri_patch[t]].push_back(tt);
+    const double merge = vf.merge;
     std::map<int, std::vector<double>> merged;
     for (auto& [p, ts] : per_patch_t) {
       std::sort(ts.begin(), ts.end());
@@ -439,7 +513,6 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                         ": no unique lowest element incident to the others (P2)");
       }
     }
-    vfacets.push_back(std::move(vf));
   }
   const long edges_checked = static_cast<long>(vfacets.size());
   auto vnode = [&](int cell) { return next_cnode + cell; };
@@ -977,6 +1050,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                {"facet_triangle_segments", static_cast<double>(segs.size())},
                {"walk_ties", static_cast<double>(walk_ties)},
                {"boundary_crossings", static_cast<double>(boundary_crossings)},
+               {"volume_label_conflicts", static_cast<double>(label_conflicts)},
                {"undecided_k2_j2", static_cast<double>(undecided_22)},
                {"undecided_k2_j3", static_cast<double>(undecided_23)},
                {"undecided_k3_j2", static_cast<double>(undecided_32)},

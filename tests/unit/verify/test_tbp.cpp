@@ -47,6 +47,9 @@ TEST(Tbp, DenseBlobSamplePassesEveryCheck) {
   for (const char* u : {"undecided_k2_j2", "undecided_k2_j3", "undecided_k3_j2", "undecided_k3_j3"})
     EXPECT_EQ(tbp->figure(u), 0.0) << u << "\n" << dump(*tbp);
   EXPECT_GT(tbp->figure("facet_triangle_segments"), 100.0);
+  // Voronoi vertices labelled from the rays inwards agree along every Voronoi edge.
+  EXPECT_EQ(tbp->figure("volume_label_conflicts"), 0.0);
+  EXPECT_EQ(tbp->figure("boundary_crossings"), 0.0);
 }
 
 TEST(Tbp, MeshThatIsNotTheRestrictedComplexFails) {
