@@ -301,7 +301,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   int boundary_crossings = 0;
   std::vector<int> facet_of(static_cast<size_t>(ncells) * 4, -1);  // (cell, i) -> vfacet
   std::vector<std::set<std::array<int, 3>>> restricted_tris(psc.patches.size());
-  std::map<std::array<int, 3>, std::vector<std::pair<int, int>>> facet_patch_hits;  // -> (patch, count)
+  std::vector<std::vector<std::pair<int, int>>> facet_patch_hits;  // per Voronoi edge: (patch, crossings)
   int next_cnode = cnode_base;
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f) {
     CH c = f->first;
@@ -454,7 +454,11 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                                                      c->vertex(3)->info()})] = vol;
   }
 
-  for (const auto& vf : vfacets) {
+  facet_patch_hits.resize(vfacets.size());
+  for (size_t fi = 0; fi < vfacets.size(); ++fi) {
+    const VFacet& vf = vfacets[fi];
+    // Without crossings an edge lies in one volume or none: nothing to judge.
+    if (vf.hits.empty()) continue;
     // Crossings per patch, merged where the edge passes through a shared triangle edge or vertex.
     std::map<int, std::vector<double>> per_patch_t;
     for (const auto& [t, tt] : vf.hits) per_patch_t[tri_patch[t]].push_back(tt);
@@ -470,7 +474,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     for (const auto& [p, ts] : merged) {
       restricted_tris[p].insert(key);
       met.push_back({2, p});
-      facet_patch_hits[key].push_back({p, static_cast<int>(ts.size())});
+      facet_patch_hits[fi].push_back({p, static_cast<int>(ts.size())});
       if (ts.size() > 1) {
         tally.add(1, 2);
         add_finding(r, ctx, "edge-meets-patch-more-than-once", patch_name(p), {key.begin(), key.end()},
@@ -858,9 +862,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
         for (int f : around) {
           for (int cell : {vfacets[f].c0, vfacets[f].c1})
             if (cell_volume[cell] >= 0) vols.insert(cell_volume[cell]);
-          const auto it = facet_patch_hits.find(vfacets[f].key);
-          if (it != facet_patch_hits.end())
-            for (const auto& [pa, cnt] : it->second) met.push_back({2, pa});
+          for (const auto& [pa, cnt] : facet_patch_hits[f]) met.push_back({2, pa});
         }
         const auto ec = edge_curves.find(key);
         if (ec != edge_curves.end())
@@ -968,9 +970,9 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   // P2 of the cells: corners, curves, patches and volumes they meet.
   for (const auto& [v, cs] : cell_curves)
     for (int c : cs) cell_met[v].push_back({1, c});
-  for (const auto& [fk, hits] : facet_patch_hits)
-    for (int v : fk)
-      for (const auto& [p, cnt] : hits) cell_met[v].push_back({2, p});
+  for (size_t f = 0; f < vfacets.size(); ++f)
+    for (int v : vfacets[f].key)
+      for (const auto& [p, cnt] : facet_patch_hits[f]) cell_met[v].push_back({2, p});
   for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
     const int vol = cell_volume[c->info()];
     if (vol >= 0)
