@@ -4,6 +4,7 @@ add_library(delpsc_mesher
   mesher.cpp
   protection.cpp
   polyline.cpp
+  apex_sizing.cpp
   disk_condition.cpp
   report.cpp
 )

@@ -17,6 +17,7 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include "mesher/apex_sizing.h"
 #include "mesher/delpsc_mesher.h"
 #include "mesher/disk_condition.h"
 #include "mesher/domain.h"
@@ -98,6 +99,7 @@ class Mesher {
     result_.stats.lambda = lambda_;
     // Voronoi edges near the surface are about lambda long.
     domain_.build_grid(lambda_);
+    apexes_ = find_apexes(psc, inc_);
   }
 
   MeshResult run();
@@ -194,6 +196,10 @@ class Mesher {
   Domain domain_;
   Box3 box_;
   double diag_ = 1, lambda_ = 1;
+  std::vector<Apex> apexes_;  // cone apexes: the size bound shrinks towards them
+  double size_bound(const Point3& x) const {
+    return apexes_.empty() ? lambda_ : apex_size_bound(apexes_, x, lambda_);
+  }
   std::string phase_ = "protection";
   std::string budget_message_;
   long ticks_ = 0;
@@ -324,7 +330,7 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   }
   if (h.empty()) return;
   for (const Hit& x : h)
-    if (x.size > lambda_) size_queue_.push({x.size, k});
+    if (x.size > size_bound(x.x)) size_queue_.push({x.size, k});
   auto [it, fresh] = restricted_.try_emplace(k);
   if (fresh)
     for (int v : k) umbrella_keys_[v].push_back(k);

@@ -14,3 +14,6 @@ delpsc_add_gtest(test_mesher_slow LABELS slow
 delpsc_add_gtest(test_triangle_grid LABELS unit
   SOURCES test_triangle_grid.cpp
   LIBS delpsc_mesher CGAL::CGAL)
+delpsc_add_gtest(test_apex_sizing LABELS unit
+  SOURCES test_apex_sizing.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_generators)
