@@ -54,7 +54,6 @@ class Domain final : public SizingOracle {
     }
     tri_tree_.insert(tris_.begin(), tris_.end());
     tri_tree_.build();
-    tri_tree_.accelerate_distance_queries();
     if (!segs_.empty()) {
       seg_tree_.insert(segs_.begin(), segs_.end());
       seg_tree_.build();
@@ -109,11 +108,19 @@ class Domain final : public SizingOracle {
       const Point3& c = psc_.vertices[psc_.corners[k]];
       r = std::min(r, 0.33 * distance(p, c));
     }
-    std::vector<TriIt> tris;
-    tri_tree_.all_intersected_primitives(box, std::back_inserter(tris));
-    for (TriIt t : tris) {
-      if (has(in.patches, tri_patch_[tri_index(t)])) continue;
-      r = std::min(r, 0.45 * std::sqrt(CGAL::to_double(CGAL::squared_distance(q, *t))));
+    // Triangles whose box meets the query box: from the grid when it is
+    // built and the box small enough, else from the tree. Either way the
+    // ones missing the box are farther than reach and cannot lower r.
+    auto lower = [&](int t) {
+      if (has(in.patches, tri_patch_[t])) return;
+      r = std::min(r, 0.45 * std::sqrt(CGAL::to_double(CGAL::squared_distance(q, tris_[t]))));
+    };
+    if (!grid_.empty() && grid_.candidates(box, candidates_, 1000)) {
+      for (int t : candidates_) lower(t);
+    } else {
+      std::vector<TriIt> tris;
+      tri_tree_.all_intersected_primitives(box, std::back_inserter(tris));
+      for (TriIt t : tris) lower(tri_index(t));
     }
     if (!segs_.empty()) {
       std::vector<SegIt> segs;
