@@ -1071,10 +1071,11 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   if (undecided > 0)
     r.notes.push_back(std::to_string(undecided) + " (face, element) pairs left undecided (figures undecided_kK_jJ): a "
                       "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
-                      "ends' volumes disagree with its crossings (a degenerate position, or the rounded orthocenters)");
+                      "ends' volumes disagree with its crossings (a degenerate position: a Voronoi vertex on a patch, a "
+                      "Voronoi edge in a patch's plane or through an input edge)");
   r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (2,3) (3,1) (3,2) (3,3) and P2, on complexes built from exact "
                     "walks of every input edge through the power diagram and exact crossings of Voronoi edges with input "
-                    "triangles; which volume holds a Voronoi vertex is decided by ray parity on the rounded orthocenter");
+                    "triangles; each Voronoi vertex's volume is walked in from the rays through those crossings");
   return r;
 }
 
