@@ -38,8 +38,10 @@ int run_mesh(MeshArgs& args) {
     };
   const MeshResult result = mesh_psc(psc, params);
   if (progress_shown) std::fprintf(stderr, "\n");
-  write_mesh(result.mesh, args.output);
+  // The report (and its peak memory) before writing: the figures are the
+  // meshing's, as the peers' are, not the file writer's.
   const nlohmann::json report = mesh_report_json(psc, params, result);
+  write_mesh(result.mesh, args.output);
   if (!args.report.empty()) write_text_atomically(args.report, report.dump(2) + "\n");
   if (!args.quiet) {
     const auto& c = report["counts"];

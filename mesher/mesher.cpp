@@ -12,6 +12,8 @@
 #include <set>
 #include <unordered_map>
 
+#include <boost/container/small_vector.hpp>
+
 #include <CGAL/Regular_triangulation_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
@@ -39,18 +41,28 @@ struct VertexId { int id = -1; };
 // id: CGAL's own vertex order inside a cell may differ between runs and
 // move the last bits.
 struct CellLabel {
+  K::Point_3 ortho;
   int id = -2;
-  long stamp = -1;  // marks cells already visited in one star walk
+  int stamp = -1;  // marks cells already visited in one star walk
   // Bit i: the facet opposite vertex i may be restricted (set whenever it
   // becomes so, on both of its cells; never cleared while the cell lives),
   // so only these facets need a look in the table.
   unsigned char maybe_restricted = 0;
   bool has_ortho = false;
-  K::Point_3 ortho;
 };
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexId, Traits, Vb0>;
+// Hidden points are discarded: an empty container in their place keeps 24
+// bytes of std::list out of every cell.
+struct NoHiddenPoints {
+  using iterator = Traits::Weighted_point_3*;
+  using const_iterator = const Traits::Weighted_point_3*;
+  iterator begin() { return nullptr; }
+  iterator end() { return nullptr; }
+  const_iterator begin() const { return nullptr; }
+  const_iterator end() const { return nullptr; }
+};
 using Cb0 = CGAL::Regular_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_3<Traits>,
-                                                    CGAL::Discard_hidden_points>;
+                                                    CGAL::Discard_hidden_points, NoHiddenPoints>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<CellLabel, Traits, Cb0>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using RT = CGAL::Regular_triangulation_3<Traits, Tds>;
@@ -76,11 +88,12 @@ struct VertexRecord {
 // One patch met by a facet's dual: size(t, sigma) and the realising point.
 struct Hit {
   int patch;
+  int tri;
   double size;
   Point3 x;
-  int tri;
 };
-using Hits = std::vector<Hit>;
+// Nearly every restricted facet meets one patch: that hit lives inline.
+using Hits = boost::container::small_vector<Hit, 1>;
 
 bool same_patches(const Hits& a, const Hits& b) {
   if (a.size() != b.size()) return false;
@@ -229,7 +242,7 @@ class Mesher {
   bool surface_changed_ = false;
   std::vector<CH> star_;
   mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
-  long stamp_ = 0;
+  int stamp_ = 0;
   std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
   std::vector<char> in_dirty_;
@@ -296,9 +309,9 @@ Hits Mesher::restrict_facet(const Facet& f) const {
     const double size = std::sqrt(std::max(0.0, s2));
     auto it = std::find_if(hits.begin(), hits.end(), [&](const Hit& h) { return h.patch == patch; });
     if (it == hits.end()) {
-      hits.push_back(Hit{patch, size, from_cgal(x), tri});
+      hits.push_back(Hit{patch, tri, size, from_cgal(x)});
     } else if (size > it->size || (size == it->size && tri < it->tri)) {
-      *it = Hit{patch, size, from_cgal(x), tri};
+      *it = Hit{patch, tri, size, from_cgal(x)};
     }
   }
   std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.patch < b.patch; });
@@ -665,6 +678,7 @@ bool Mesher::mesh2() {
       if (o == Outcome::Failed) return false;
       continue;
     }
+    size_queue_ = {};  // empty: give its storage back
     return true;
   }
 }
@@ -909,6 +923,10 @@ void Mesher::output() {
   std::sort(m.triangles.begin(), m.triangles.end(), [](const auto& a, const auto& b) {
     return std::tie(a.patch, a.v) < std::tie(b.patch, b.v);
   });
+  // The refinement's tables are done with: their memory goes to the tets.
+  restricted_ = {};
+  umbrella_keys_ = {};
+  size_queue_ = {};
   if (!params_.surface_only) {
     for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
       if (c->info().id < 0) continue;
