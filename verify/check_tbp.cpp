@@ -338,13 +338,6 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     // The rounded edge's hits propose; the exact test decides, on them and on
     // every triangle sharing a vertex with them (where rounding may have
     // moved the crossing to a neighbour).
-    std::vector<int> cand;
-    for (const auto& h : th) {
-      const int t = tri_offset[h.patch] + h.triangle;
-      for (int v : tri_verts[t]) cand.insert(cand.end(), vertex_tris[v].begin(), vertex_tris[v].end());
-    }
-    std::sort(cand.begin(), cand.end());
-    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
     PowerSite sp[3];
     for (int j = 0, k = 0; j < 4; ++j)
       if (j != i) sp[k++] = site(c->vertex(j));
@@ -355,11 +348,29 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       s1v = site(nb->vertex(nb->index(c)));
       s1 = &s1v;
     }
-    th.clear();
-    for (int t : cand) {
+    // The rounded hits are tested first; where one is not confirmed as a hit
+    // inside its triangle, every triangle sharing a vertex with it is tested.
+    std::vector<int> cand;
+    for (const auto& h : th) cand.push_back(tri_offset[h.patch] + h.triangle);
+    std::sort(cand.begin(), cand.end());
+    cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+    std::vector<int> more;
+    std::vector<std::pair<int, EdgeTriangleCrossing>> tested;
+    auto test = [&](int t) {
       const auto& tv = tri_verts[t];
-      const auto x = voronoi_edge_meets_triangle(sp[0], sp[1], sp[2], s0, s1, psc.vertices[tv[0]], psc.vertices[tv[1]],
-                                                 psc.vertices[tv[2]]);
+      tested.push_back({t, voronoi_edge_meets_triangle(sp[0], sp[1], sp[2], s0, s1, psc.vertices[tv[0]],
+                                                       psc.vertices[tv[1]], psc.vertices[tv[2]])});
+      return tested.back().second.kind;
+    };
+    for (int t : cand)
+      if (test(t) != EdgeTriangleCrossing::Hit)
+        for (int v : tri_verts[t]) more.insert(more.end(), vertex_tris[v].begin(), vertex_tris[v].end());
+    std::sort(more.begin(), more.end());
+    more.erase(std::unique(more.begin(), more.end()), more.end());
+    for (int t : more)
+      if (!std::binary_search(cand.begin(), cand.end(), t)) test(t);
+    th.clear();
+    for (const auto& [t, x] : tested) {
       if (x.kind == EdgeTriangleCrossing::Miss) continue;
       if (x.kind == EdgeTriangleCrossing::Boundary) ++boundary_crossings;
       double along = 0;
@@ -755,25 +766,32 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       const Point3& q = psc.vertices[psc.corners[k]];
       cell_met[rt.nearest_power_vertex(BP(q[0], q[1], q[2]))->info()].push_back({0, static_cast<int>(k)});
     }
+  struct FacetVol {
+    bool met = false, disk = true, ok = true;
+  };
+  // Buffers reused from cell to cell.
+  std::vector<Rt::Edge> inc_edges;
+  std::vector<Rt::Facet> inc_facets;
+  std::vector<CH> inc_cells;
+  std::vector<int> qs, around;
+  std::vector<FacetVol> fvol_flat;
   for (int p = 0; p < npts; ++p) {
     if (vh[p] == VH()) continue;
-    std::vector<Rt::Edge> inc_edges;
+    inc_edges.clear();
+    inc_facets.clear();
+    inc_cells.clear();
     rt.finite_incident_edges(vh[p], std::back_inserter(inc_edges));
-    std::vector<Rt::Facet> inc_facets;
     rt.finite_incident_facets(vh[p], std::back_inserter(inc_facets));
-    std::vector<CH> inc_cells;
     rt.finite_incident_cells(vh[p], std::back_inserter(inc_cells));
     // Facets of Vp by the other vertex q; per volume: nonempty, one loop, decided.
-    std::vector<int> qs;
+    qs.clear();
     for (const auto& e : inc_edges) {
       const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
       qs.push_back(a == p ? b : a);
     }
     std::sort(qs.begin(), qs.end());
-    struct FacetVol {
-      bool met = false, disk = true, ok = true;
-    };
-    std::vector<std::vector<FacetVol>> fvol(qs.size(), std::vector<FacetVol>(nvol));
+    fvol_flat.assign(qs.size() * static_cast<size_t>(nvol), FacetVol{});
+    auto fvol_at = [&](size_t qi) { return fvol_flat.begin() + static_cast<long>(qi * static_cast<size_t>(nvol)); };
     for (const auto& e : inc_edges) {
       const int a = e.first->vertex(e.second)->info(), b = e.first->vertex(e.third)->info();
       const int q = a == p ? b : a;
@@ -782,7 +800,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       const bool report = p < q;
       const auto [slo, shi] = segs_of_edge(p, q);
       // The Voronoi edges around the facet.
-      std::vector<int> around;
+      around.clear();
       auto fc = rt.incident_facets(e), done = fc;
       do {
         if (!rt.is_infinite(*fc)) around.push_back(facet_of[static_cast<size_t>(fc->first->info()) * 4 + fc->second]);
@@ -792,7 +810,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       // (2,2): the segments on each patch form one path.
       std::vector<Elem> met;
       if (report) {
-        std::map<int, std::vector<const Seg*>> by_patch;
+        std::map<int, std::vector<const Seg*>> by_patch;  // empty (and cheap) without segments
         for (auto s = slo; s != shi; ++s) by_patch[tri_patch[s->t]].push_back(&*s);
         for (const auto& [pa, ss] : by_patch) {
           met.push_back({2, pa});
@@ -821,6 +839,30 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
           }
         }
       }
+      // A facet that meets no input (no segment, no crossing on its edges) lies
+      // inside one volume or outside all: no graph to build.
+      bool meets_input = slo != shi;
+      for (int f : around) meets_input = meets_input || !vfacets[f].hits.empty();
+      if (!meets_input) {
+        int label = -2;
+        bool bounded = true, uniform = true;
+        auto fc2 = rt.incident_cells(e), done2 = fc2;
+        do {
+          if (rt.is_infinite(fc2)) bounded = false;
+          const int l = cell_volume[fc2->info()];
+          if (label == -2) label = l;
+          uniform = uniform && l == label;
+          ++fc2;
+        } while (fc2 != done2);
+        if (uniform) {
+          if (bounded && label >= 0) {
+            fvol_at(qi)[label].met = true;  // all of F: a disk
+            if (report) met.push_back({3, label});
+          }
+          // Only a volume met: P2 holds unless a curve crosses the facet.
+          if (edge_curves.find(key) == edge_curves.end()) continue;
+        }
+      }
       // (2,3): the boundary of F n V is one loop.
       for (int v = 0; v < nvol; ++v) {
         NodeGraph gr;
@@ -837,10 +879,10 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
           }
         if (gr.arcs.empty()) {
           // Wholly inside or outside without a piece of edge: a bounded facet inside V has its edges inside.
-          if (!ok) fvol[qi][v].ok = false;
+          if (!ok) fvol_at(qi)[v].ok = false;
           continue;
         }
-        auto& fv = fvol[qi][v];
+        auto& fv = fvol_at(qi)[v];
         fv.met = true;
         fv.ok = ok;
         const int loops = gr.components();
@@ -921,7 +963,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       int nf = 0;
       bool decided = a.ok;
       for (size_t qi = 0; qi < qs.size(); ++qi) {
-        const auto& fv = fvol[qi][v];
+        const auto& fv = fvol_at(qi)[v];
         nf += fv.met;
         decided = decided && fv.ok && (!fv.met || fv.disk);
       }
@@ -954,7 +996,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       int comps = 0;
       for (int i = 0; i < nt; ++i) comps += uf.find(i) == i;
       for (size_t qi = 0; qi < qs.size(); ++qi)
-        if (fvol[qi][v].met) comps += uf.find(nt + static_cast<int>(qi)) == nt + static_cast<int>(qi);
+        if (fvol_at(qi)[v].met) comps += uf.find(nt + static_cast<int>(qi)) == nt + static_cast<int>(qi);
       // chi(A) - chi(A n B) = nv - ne + F; chi(B) = facets - edge pieces + vertices inside.
       const int chi = a.nv - a.ne + nt + nf - ne + nvv;
       if (comps != 1 || chi != 2) {
