@@ -251,7 +251,13 @@ class Mesher {
   std::priority_queue<SizeItem> size_queue_;
   std::vector<int> dc_attempts_;
   double ball_grid_cell_ = 1;
-  std::map<std::array<long, 3>, std::vector<int>> ball_grid_;
+  struct CellHash {
+    size_t operator()(const std::array<long, 3>& c) const {
+      return static_cast<size_t>((c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L));
+    }
+  };
+  // Looked up only (never iterated): hashed.
+  std::unordered_map<std::array<long, 3>, std::vector<int>, CellHash> ball_grid_;
   MeshResult result_;
 };
 
@@ -331,7 +337,7 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   Hits before;
   if (old) {
     for (auto& o : *old)
-      if (o.first == k && !o.second.empty()) {
+      if (o.first[0] == k[0] && o.first[1] == k[1] && o.first[2] == k[2] && !o.second.empty()) {
         before = std::move(o.second);
         o.first = Key{-1, -1, -1};  // consumed
         break;
@@ -793,8 +799,16 @@ void Mesher::label_cells() {
 bool Mesher::mesh3(bool* surface_changed) {
   phase_ = "volume";
   label_cells();
-  using Item = std::pair<double, std::array<int, 4>>;
-  std::priority_queue<Item> queue;
+  // The cell handle saves a walk round a vertex (is_cell) per item: the
+  // cell is still there when its slot is in use with the same vertices
+  // (only points are added here, so a tet once destroyed never returns).
+  struct Item {
+    double ratio;
+    std::array<int, 4> ids;
+    CH cell;
+  };
+  const auto lower = [](const Item& a, const Item& b) { return std::tie(a.ratio, a.ids) < std::tie(b.ratio, b.ids); };
+  std::priority_queue<Item, std::vector<Item>, decltype(lower)> queue(lower);
   auto consider = [&](CH c) {
     if (rt_.is_infinite(c) || c->info().id < 0) return;
     std::array<int, 4> ids;
@@ -812,7 +826,7 @@ bool Mesher::mesh3(bool* surface_changed) {
     const double ratio = std::sqrt(std::max(0.0, r2) / emin);
     if (ratio <= params_.rho) return;
     std::sort(ids.begin(), ids.end());
-    queue.push({ratio, ids});
+    queue.push({ratio, ids, c});
   };
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
   std::set<std::array<int, 4>> rejected;
@@ -820,10 +834,13 @@ bool Mesher::mesh3(bool* surface_changed) {
     if (out_of_budget()) return false;
     const Item item = queue.top();
     queue.pop();
-    CH c;
-    const auto& id = item.second;
-    if (!rt_.is_cell(records_[id[0]].vh, records_[id[1]].vh, records_[id[2]].vh, records_[id[3]].vh, c))
-      continue;
+    const auto& id = item.ids;
+    CH c = item.cell;
+    if (!rt_.tds().cells().is_used(c)) continue;
+    std::array<int, 4> now;
+    for (int i = 0; i < 4; ++i) now[i] = c->vertex(i)->info().id;
+    std::sort(now.begin(), now.end());
+    if (now != id) continue;
     if (rejected.count(id)) continue;
     const int label = c->info().id;
     if (label < 0) continue;
@@ -867,12 +884,11 @@ bool Mesher::mesh3(bool* surface_changed) {
     rec.dim = 3;
     rec.element = label;
     rec.order = static_cast<double>(records_.size());
-    VH v = insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
+    insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
     ++result_.stats.inserted_tet;
-    std::vector<CH> star;
-    rt_.incident_cells(v, std::back_inserter(star));
-    for (CH s : star) s->info().id = label;
-    for (CH s : star) consider(s);
+    // star_: v's cells, as insert_in_zone() found them.
+    for (CH s : star_) s->info().id = label;
+    for (CH s : star_) consider(s);
   }
   return true;
 }
