@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "harness/peak_memory.h"
 #include "mesher/delpsc_mesher.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
@@ -36,11 +37,15 @@ int run_mesh(MeshArgs& args) {
                    p.vertices, p.seconds, p.seconds > 0 ? p.vertices / p.seconds : 0.0);
       progress_shown = true;
     };
+  // The process's peak before meshing (executable, libraries, the input):
+  // the bench takes it off to show the meshing's own memory per vertex.
+  const long start_kb = peak_rss_kb();
   const MeshResult result = mesh_psc(psc, params);
   if (progress_shown) std::fprintf(stderr, "\n");
   // The report (and its peak memory) before writing: the figures are the
   // meshing's, as the peers' are, not the file writer's.
-  const nlohmann::json report = mesh_report_json(psc, params, result);
+  nlohmann::json report = mesh_report_json(psc, params, result);
+  report["peak_rss_start_kb"] = start_kb;
   write_mesh(result.mesh, args.output);
   if (!args.report.empty()) write_text_atomically(args.report, report.dump(2) + "\n");
   if (!args.quiet) {

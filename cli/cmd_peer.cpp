@@ -63,7 +63,7 @@ int run_peer(const PeerArgs& args) {
                                  {"status", run.ok ? "ok" : "failed"}, {"message", run.message},
                                  {"lambda", lambda},        {"rho", args.rho},
                                  {"seconds", run.seconds},  {"seconds_setup", run.seconds_setup},
-                                 {"peak_rss_kb", run.peak_rss_kb},
+                                 {"peak_rss_kb", run.peak_rss_kb}, {"peak_rss_start_kb", run.peak_rss_start_kb},
                                  {"counts", mesh_summary(run.mesh)}};
   if (!args.report.empty()) write_text_atomically(args.report, report.dump(1) + "\n");
   if (!run.ok) {

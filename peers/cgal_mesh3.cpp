@@ -94,6 +94,7 @@ PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options) {
     return run;
   }
 
+  run.peak_rss_start_kb = peak_rss_kb();
   const auto start = std::chrono::steady_clock::now();
   Domain domain(poly);
   domain.detect_features(options.feature_angle_deg);

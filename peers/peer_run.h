@@ -17,6 +17,7 @@ struct PeerRun {
   double seconds = 0;    // wall clock of the meshing itself
   double seconds_setup = 0;  // of which: building the tool's domain (CGAL: AABB tree, detect_features)
   long peak_rss_kb = 0;
+  long peak_rss_start_kb = 0;  // the process's peak when meshing began (0: unknown)
   // labels_trusted = false and has_weights = false: the checkers assign
   // cells to elements by geometry. Triangle labels are the tool's best guess.
   StratifiedMesh mesh;

@@ -44,10 +44,15 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
 
 // Seconds and peak memory of the meshing itself, from the tool's report;
 // the child's wall time and maximum RSS when the report lacks them.
-void tool_figures(const json& report, const ChildResult& child, double& seconds, double& peak_kb) {
+// start_kb: the process's peak before meshing began (0 when the report
+// does not say), so that peak - start is the meshing's own memory.
+void tool_figures(const json& report, const ChildResult& child, double& seconds, double& peak_kb,
+                  double& start_kb) {
   seconds = child.seconds;
   peak_kb = static_cast<double>(child.peak_rss_kb);
+  start_kb = 0;
   if (report.is_null()) return;
+  if (report.contains("peak_rss_start_kb")) start_kb = report["peak_rss_start_kb"].get<double>();
   // Peers' reports: {"seconds": s, "peak_rss_kb": kb}; DelPSC's run report:
   // {"seconds": {"total": s, <phase>: s}, "peak_memory_mib": mib}. The
   // meshing time excludes reading the input and writing the output.
@@ -91,7 +96,9 @@ json quality_of(const json& verify, double rho) {
 const char* const kCriteriaNote =
     "criteria: delpsc = DelPSC(D, lambda, rho0); cgal = Mesh_3 with facet_size lambda, edge_size 0.7 lambda\n"
     "  (DelPSC's curve spacing), facet_angle 25, facet_distance lambda/10, cell_radius_edge rho0 and no cell size,\n"
-    "  as DelPSC has none; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n";
+    "  as DelPSC has none; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n"
+    "memory: KB/v = peak of the process / vertices; net/v = (peak - peak before meshing) / vertices, without the\n"
+    "  executable, its libraries and the input that every tool's process holds alike\n";
 
 json verdicts_of(const json& verify) {
   json v = json::object();
@@ -136,7 +143,7 @@ json run_bench(const BenchOptions& options) {
         const std::string tool_input = tool == "tetgen-surface" ? delpsc_mesh : input;
         const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
         const std::string report_path = output + ".report.json";
-        std::vector<double> seconds, peaks, walls;
+        std::vector<double> seconds, peaks, walls, starts;
         json row = {{"case", name}, {"lambda_rel", lambda_rel}, {"tool", tool}};
         ChildResult last;
         for (int r = 0; r < options.repeats; ++r) {
@@ -152,10 +159,11 @@ json run_bench(const BenchOptions& options) {
             row["command"] = cmd;
           }
           if (last.outcome != ChildResult::Outcome::Exited || last.exit_code != 0) break;
-          double s = 0, kb = 0;
-          tool_figures(read_json_file(report_path), last, s, kb);
+          double s = 0, kb = 0, start_kb = 0;
+          tool_figures(read_json_file(report_path), last, s, kb, start_kb);
           seconds.push_back(s);
           peaks.push_back(kb);
+          starts.push_back(start_kb);
           walls.push_back(last.seconds);
         }
         if (seconds.size() != static_cast<size_t>(options.repeats)) {
@@ -170,6 +178,7 @@ json run_bench(const BenchOptions& options) {
         row["mesh_seconds"] = median(seconds);
         row["wall_seconds"] = median(walls);
         row["peak_rss_kb"] = median(peaks);
+        row["peak_rss_start_kb"] = median(starts);
         row["repeats"] = options.repeats;
         if (tool != "delpsc" && !report.is_null()) row["switches"] = report.value("command", "");
         // Counts from the file each tool wrote, the same way for all.
@@ -202,6 +211,11 @@ json run_bench(const BenchOptions& options) {
     if (row.value("status", "") != "ok") continue;
     row["vertices_per_second"] = vps(row);
     row["kb_per_vertex"] = kbpv(row);
+    // Without the memory every process of the same executable has before
+    // meshing: the meshing's own memory per vertex.
+    if (row.value("peak_rss_start_kb", 0.0) > 0)
+      row["net_kb_per_vertex"] = (row["peak_rss_kb"].get<double>() - row["peak_rss_start_kb"].get<double>()) /
+                                 std::max(1.0, row["vertices"].get<double>());
     for (const json& base : bench["rows"]) {
       if (base["tool"] != "delpsc" || base["case"] != row["case"] || base["lambda_rel"] != row["lambda_rel"]) continue;
       if (base.value("status", "") != "ok") continue;
@@ -235,7 +249,8 @@ std::string bench_table(const json& bench) {
   std::ostringstream t;
   t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
     << std::setw(9) << "verts" << std::setw(9) << "tets" << std::setw(9) << "time s" << std::setw(10) << "verts/s"
-    << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "mindih" << std::setw(8) << ">rho"
+    << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "net/v"
+    << std::setw(8) << "mindih" << std::setw(8) << ">rho"
     << std::setw(9) << "hausd" << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
   for (const json& r : bench["rows"]) {
     // The lambda as written on the command line (0.015, not the 0.01 a
@@ -253,7 +268,7 @@ std::string bench_table(const json& bench) {
       << std::setw(9) << r.value("mesh_seconds", 0.0) << std::setprecision(0) << std::setw(10)
       << r.value("vertices_per_second", 0.0) << std::setprecision(1) << std::setw(9)
       << r.value("peak_rss_kb", 0.0) / 1024 << std::setprecision(2) << std::setw(8) << r.value("kb_per_vertex", 0.0)
-      << std::setprecision(1) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(3) << std::setw(8)
+      << std::setw(8) << r.value("net_kb_per_vertex", NAN) << std::setprecision(1) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(3) << std::setw(8)
       << q.value("fraction_over_rho", NAN) << std::setprecision(4) << std::setw(9) << q.value("max_hausdorff_rel", NAN)
       << std::setprecision(2) << std::setw(9) << ratio.value("time", NAN)
       << std::setw(10) << ratio.value("vertices_per_second", NAN) << std::setw(9) << ratio.value("kb_per_vertex", NAN)

@@ -53,6 +53,10 @@ TEST(MeshCommand, MeshesACubeTwiceIdentically) {
     double sum = 0;
     for (const char* phase : {"setup", "protection", "surface", "volume", "output"}) sum += sec[phase].get<double>();
     EXPECT_NEAR(sec["total"].get<double>(), sum, 1e-9);
+    // The peak before meshing, for the bench's memory without the start-up.
+    ASSERT_TRUE(j.contains("peak_rss_start_kb"));
+    EXPECT_GT(j["peak_rss_start_kb"].get<double>(), 0);
+    EXPECT_GE(j["peak_memory_mib"].get<double>() * 1024, j["peak_rss_start_kb"].get<double>());
     std::remove(a.c_str());
     std::remove(b.c_str());
     std::remove(rep.c_str());

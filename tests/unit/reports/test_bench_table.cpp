@@ -11,7 +11,7 @@ namespace {
 nlohmann::json row(const std::string& tool, double lambda_rel) {
   return {{"case", "fandisk"},       {"lambda_rel", lambda_rel}, {"tool", tool},          {"status", "ok"},
           {"vertices", 4000},        {"tetrahedra", 12000},      {"mesh_seconds", 0.4567}, {"peak_rss_kb", 40000.0},
-          {"vertices_per_second", 8758.5}, {"kb_per_vertex", 10.0}};
+          {"vertices_per_second", 8758.5}, {"kb_per_vertex", 10.0}, {"net_kb_per_vertex", 2.25}};
 }
 
 // Every row shows its own lambda in full: the fixed precision of a previous
@@ -32,6 +32,8 @@ TEST(BenchTable, LambdaColumnKeepsItsDigits) {
   }
   EXPECT_EQ(rows, 3) << table;
   EXPECT_NE(table.find("criteria:"), std::string::npos) << "the table says how the peers' sizes follow lambda";
+  EXPECT_NE(table.find("net/v"), std::string::npos) << table;
+  EXPECT_NE(table.find("  2.25 "), std::string::npos) << "the memory per vertex without the start-up's\n" << table;
 }
 
 }  // namespace
