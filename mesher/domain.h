@@ -67,9 +67,11 @@ class Domain final : public SizingOracle {
   void build_grid(double cell) { grid_.build(tris_, cell); }
 
   // Where a segment meets the input triangles: (point, triangle) pairs, both
-  // ends of a segment-shaped intersection; the AABB tree's answers. Short
-  // segments are tested against the grid's candidates, long ones (or all of
-  // them before build_grid()) go down the tree.
+  // ends of a segment-shaped intersection; the AABB tree's answers.
+  // Segments whose box spans at most 4096 cells (the long Voronoi edges of
+  // a sparse interior included: measured faster than the tree) are tested
+  // against the grid's candidates, longer ones (or all of them before
+  // build_grid()) go down the tree.
   void segment_hits(const K::Segment_3& s, std::vector<std::pair<P3, int>>& points) const {
     auto add = [&points](const auto& x, int tri) {
       if (!x) return;
@@ -80,7 +82,7 @@ class Domain final : public SizingOracle {
         points.emplace_back(q->target(), tri);
       }
     };
-    if (!grid_.empty() && grid_.candidates(s.bbox(), candidates_)) {
+    if (!grid_.empty() && grid_.candidates(s.bbox(), candidates_, 4096)) {
       const K k;
       for (int t : candidates_)
         if (k.do_intersect_3_object()(s, tris_[t])) add(k.intersect_3_object()(s, tris_[t]), t);
