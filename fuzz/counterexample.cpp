@@ -125,8 +125,10 @@ bool add_to_manifest(const std::string& case_json_path, const std::string& manif
                       {"time_limit_s", 2 * k.options.time_limit_s + 60},  // meshing and judging
                       {"must_pass", checks}});
   }
-  std::string note = "fuzz counterexample of " + k.property + " (" + k.status + "): " + k.message +
-                     " Reproduce: `" + generator_command(k.input) + "`; judge: `delpsc fuzz --replay " +
+  std::string message = k.message;
+  while (!message.empty() && (message.back() == ' ' || message.back() == ';')) message.pop_back();
+  std::string note = "fuzz counterexample of " + k.property + " (" + k.status + "): " + message +
+                     ". Reproduce: `" + generator_command(k.input) + "`; judge: `delpsc fuzz --replay " +
                      std::filesystem::relative(std::filesystem::absolute(case_json_path), manifest_dir.parent_path())
                          .generic_string() + "`";
   if (!k.rc_params.empty()) note += "; RapidCheck: RC_PARAMS=\"" + k.rc_params + "\"";
