@@ -145,7 +145,12 @@ ReplayResult replay_counterexample(const std::string& path) {
   const Counterexample k = read_counterexample(path);
   // The kept file, not the generator: a later change of a family must not
   // silently change a regression case.
-  const FuzzOutcome outcome = run_fuzz_input(read_psc_json(k.psc_path), k.input, k.options);
+  // A loaded machine must not turn a kept case into a time-budget failure
+  // (which would stop the lambda sequence before the property is judged):
+  // ten times the campaign's time budget, except where the budget is the point.
+  FuzzOptions options = k.options;
+  if (k.property != "terminates") options.time_limit_s *= 10;
+  const FuzzOutcome outcome = run_fuzz_input(read_psc_json(k.psc_path), k.input, options);
   ReplayResult r;
   r.property_holds = !outcome.fails(k.property);
   r.as_expected = r.property_holds == (k.status == "fixed");

@@ -47,6 +47,37 @@ void set_status(const std::string& case_json, const std::string& status) {
   std::ofstream(case_json) << j.dump(1) << "\n";
 }
 
+}  // namespace
+
+// One case, kept in the formatting the manifest has (indent 1).
+void write_small_manifest(const std::string& path) {
+  std::ofstream(path) << R"({
+ "format": "delpsc-corpus",
+ "version": 1,
+ "cases": [
+  {
+   "name": "box",
+   "source": {
+    "generator": "box",
+    "seed": 1
+   },
+   "tags": [
+    "smoke"
+   ],
+   "params": [
+    {
+     "name": "coarse",
+     "lambda_rel": 0.1
+    }
+   ]
+  }
+ ]
+}
+)";
+}
+
+namespace {
+
 TEST(Counterexample, RoundTripsThroughItsFiles) {
   const std::string dir = temp_dir("ce-roundtrip");
   const std::string path = write_counterexample(coarse_genus(), "homeomorphic", one_lambda(0.5), dir);
@@ -106,7 +137,7 @@ TEST(Counterexample, OpenCaseThatNowHoldsAsksToBeMarkedFixed) {
 TEST(Counterexample, AddedToTheManifestAsAReadableRegressionCase) {
   const std::string dir = temp_dir("ce-manifest");
   const std::string manifest = dir + "/manifest.json";
-  fs::copy_file(std::string(DELPSC_SOURCE_DIR) + "/corpus/manifest.json", manifest);
+  write_small_manifest(manifest);
   const std::size_t before = read_manifest(manifest).cases.size();
   FuzzOptions two = one_lambda(0.5);
   two.halvings = 1;
@@ -125,6 +156,11 @@ TEST(Counterexample, AddedToTheManifestAsAReadableRegressionCase) {
   EXPECT_EQ(c.params[1].lambda_rel, 0.25);
   EXPECT_EQ(c.params[1].must_pass, (std::vector<std::string>{"vertices", "manifold", "boundary", "topology", "tbp"}));
   EXPECT_NE(c.note.find("delpsc fuzz --replay"), std::string::npos) << c.note;
+  // The edit keeps the rest of the file as it was.
+  std::ifstream in(manifest);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("{\n \"format\": \"delpsc-corpus\",\n \"version\": 1,\n \"cases\": [\n  {\n   \"name\": \"box\",", 0), 0u)
+      << text.substr(0, 200);
 }
 
 }  // namespace

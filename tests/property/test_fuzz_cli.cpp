@@ -10,6 +10,9 @@
 #include "support/run_command.h"
 
 namespace delpsc {
+
+void write_small_manifest(const std::string& path);  // test_counterexample.cpp
+
 namespace {
 
 TEST(FuzzCommand, ShortCampaignPrintsItsFigures) {
@@ -26,7 +29,7 @@ TEST(FuzzCommand, CampaignKeepsCounterexamplesInTheManifest) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string manifest = dir + "/manifest.json";
-  std::filesystem::copy_file(std::string(DELPSC_SOURCE_DIR) + "/corpus/manifest.json", manifest);
+  write_small_manifest(manifest);
   // Genus 2 at half the diagonal cannot keep its handles: homeomorphic fails.
   const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 0.02 --jobs 1 --families genus " +
                                       "--halvings 0 --lambda-rel 0.5 --manifest " + manifest + " --out " + dir +
