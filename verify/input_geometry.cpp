@@ -113,44 +113,12 @@ struct InputGeometry::Impl {
     return {best, param};
   }
 
-  template <typename Query>
-  std::vector<PatchHit> hits(const Query& q, const P3& source, double length_scale, double merge_eps) const {
-    std::vector<PatchHit> out;
-    if (all.tris.empty()) return out;
-    using Inter = typename Tree::template Intersection_and_primitive_id<Query>::Type;
-    std::vector<Inter> found;
-    all.tree.all_intersections(q, std::back_inserter(found));
-    for (const auto& f : found) {
-      const int tri = static_cast<int>(f.second - all.tris.begin());
-      P3 x;
-      if (const P3* p = boost::get<P3>(&f.first)) {
-        x = *p;
-      } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&f.first)) {
-        x = CGAL::midpoint(s->source(), s->target());  // coplanar: one representative point
-      } else {
-        continue;
-      }
-      const double t = std::sqrt(CGAL::squared_distance(source, x)) / length_scale;
-      out.push_back({all_patch[tri], t, pl(x)});
-    }
-    std::sort(out.begin(), out.end(), [](const PatchHit& a, const PatchHit& b) {
-      return a.patch != b.patch ? a.patch < b.patch : a.t < b.t;
-    });
-    // One crossing through a shared edge or vertex is found once per triangle.
-    std::vector<PatchHit> merged;
-    for (const auto& h : out)
-      if (merged.empty() || merged.back().patch != h.patch || std::abs(h.t - merged.back().t) * length_scale > merge_eps)
-        merged.push_back(h);
-    std::sort(merged.begin(), merged.end(), [](const PatchHit& a, const PatchHit& b) {
-      return a.t != b.t ? a.t < b.t : a.patch < b.patch;
-    });
-    return merged;
-  }
-
-  template <typename Query>
-  std::vector<TriangleHit> triangle_hits(const Query& q, const P3& source, double length_scale) const {
-    std::vector<TriangleHit> out;
-    if (all.tris.empty()) return out;
+  // Calls add(triangle, point, t) for every input triangle the query meets
+  // (a coplanar overlap by its midpoint); t is the distance from source over
+  // length_scale.
+  template <typename Query, typename Add>
+  void crossings(const Query& q, const P3& source, double length_scale, const Add& add) const {
+    if (all.tris.empty()) return;
     using Inter = typename Tree::template Intersection_and_primitive_id<Query>::Type;
     std::vector<Inter> found;
     all.tree.all_intersections(q, std::back_inserter(found));
@@ -164,8 +132,35 @@ struct InputGeometry::Impl {
       } else {
         continue;
       }
-      out.push_back({all_patch[tri], all_index[tri], std::sqrt(CGAL::squared_distance(source, x)) / length_scale});
+      add(tri, x, std::sqrt(CGAL::squared_distance(source, x)) / length_scale);
     }
+  }
+
+  // Crossings per patch, by t; one crossing through a shared edge or vertex
+  // (found once per triangle) counted once.
+  template <typename Query>
+  std::vector<PatchHit> hits(const Query& q, const P3& source, double length_scale, double merge_eps) const {
+    std::vector<PatchHit> out;
+    crossings(q, source, length_scale,
+              [&](int tri, const P3& x, double t) { out.push_back({all_patch[tri], t, pl(x)}); });
+    std::sort(out.begin(), out.end(), [](const PatchHit& a, const PatchHit& b) {
+      return a.patch != b.patch ? a.patch < b.patch : a.t < b.t;
+    });
+    std::vector<PatchHit> merged;
+    for (const auto& h : out)
+      if (merged.empty() || merged.back().patch != h.patch || std::abs(h.t - merged.back().t) * length_scale > merge_eps)
+        merged.push_back(h);
+    std::sort(merged.begin(), merged.end(), [](const PatchHit& a, const PatchHit& b) {
+      return a.t != b.t ? a.t < b.t : a.patch < b.patch;
+    });
+    return merged;
+  }
+
+  template <typename Query>
+  std::vector<TriangleHit> triangle_hits(const Query& q, const P3& source, double length_scale) const {
+    std::vector<TriangleHit> out;
+    crossings(q, source, length_scale,
+              [&](int tri, const P3&, double t) { out.push_back({all_patch[tri], all_index[tri], t}); });
     std::sort(out.begin(), out.end(), [](const TriangleHit& a, const TriangleHit& b) {
       return a.t != b.t ? a.t < b.t : (a.patch != b.patch ? a.patch < b.patch : a.triangle < b.triangle);
     });
@@ -273,19 +268,6 @@ int InputGeometry::volume_containing(const Point3& p) const {
   for (size_t v = 0; v < impl_->psc->volumes.size(); ++v)
     if (impl_->vote(static_cast<int>(v), p, 1e-12 * diagonal_)) return static_cast<int>(v);
   return -1;
-}
-
-std::vector<PatchHit> InputGeometry::segment_hits(const Point3& a, const Point3& b) const {
-  const P3 pa = cg(a), pb = cg(b);
-  if (pa == pb) return {};
-  const double len = std::sqrt(CGAL::squared_distance(pa, pb));
-  return impl_->hits(K::Segment_3(pa, pb), pa, len, 1e-12 * diagonal_);
-}
-std::vector<PatchHit> InputGeometry::ray_hits(const Point3& source, const Point3& direction) const {
-  const P3 s = cg(source);
-  const V3 d(direction[0], direction[1], direction[2]);
-  if (d == CGAL::NULL_VECTOR) return {};
-  return impl_->hits(K::Ray_3(s, d), s, 1.0, 1e-12 * diagonal_);
 }
 
 std::vector<TriangleHit> InputGeometry::segment_triangle_hits(const Point3& a, const Point3& b) const {

@@ -65,10 +65,6 @@ class InputGeometry {
   bool in_volume(int volume, const Point3& p, double tol) const;
   // The first volume containing p in its interior by ray parity, or -1.
   int volume_containing(const Point3& p) const;
-  // Crossings with every input triangle; duplicates where the query passes
-  // through a shared triangle edge or vertex are merged (per patch).
-  std::vector<PatchHit> segment_hits(const Point3& a, const Point3& b) const;
-  std::vector<PatchHit> ray_hits(const Point3& source, const Point3& direction) const;
   // Every input triangle the query meets (filtered exact do_intersect on the
   // query as given), sorted by t then (patch, triangle); degenerate input
   // triangles are never reported.

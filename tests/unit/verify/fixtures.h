@@ -4,12 +4,23 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "psc/psc.h"
 #include "psc/stratified_mesh.h"
+#include "verify/verify.h"
 
 namespace delpsc::testing {
+
+// A check's findings, figures and notes, for assertion messages.
+inline std::string describe(const CheckResult& c) {
+  std::string s;
+  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
+  for (const auto& [k, v] : c.figures) s += k + "=" + std::to_string(v) + " ";
+  for (const auto& n : c.notes) s += "\nnote: " + n;
+  return s;
+}
 
 struct Case {
   Psc psc;

@@ -13,6 +13,8 @@
 namespace delpsc {
 namespace {
 
+using testing::describe;
+
 using testing::cube_vertex;
 using testing::make_cube;
 
@@ -31,12 +33,6 @@ const CheckResult& get(const VerifyReport& r, const std::string& name) {
   return *c;
 }
 
-std::string dump(const CheckResult& c) {
-  std::string s;
-  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
-  return s;
-}
-
 // The patch triangles of the cube's mesh on patch p.
 std::vector<int> triangles_of(const StratifiedMesh& m, int p) {
   std::vector<int> out;
@@ -53,7 +49,7 @@ TEST(Checks, CubeIsValidInput) {
 TEST(Checks, CubePassesEveryCheckButTbp) {
   const auto c = make_cube(kN);
   const auto r = run(c, {"vertices", "manifold", "boundary", "topology", "quality"});
-  for (const auto& chk : r.checks) EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << dump(chk);
+  for (const auto& chk : r.checks) EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << describe(chk);
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(get(r, "vertices").figure("point_dimensions_checked"), static_cast<double>(c.mesh.points.size()));
   EXPECT_GT(get(r, "quality").figure("min_dihedral_deg"), 0.0);
@@ -75,8 +71,8 @@ TEST(Checks, DeletedTriangleFailsBoundary) {
   const auto r = run(c, {"manifold", "boundary", "topology"});
   const auto& b = get(r, "boundary");
   EXPECT_EQ(b.status, CheckStatus::Fail);
-  EXPECT_GE(b.count("boundary-edge-not-on-curve", "patch:4"), 1) << dump(b);
-  EXPECT_EQ(b.count("boundary-triangle-not-on-patch", "volume:0"), 1) << dump(b);
+  EXPECT_GE(b.count("boundary-edge-not-on-curve", "patch:4"), 1) << describe(b);
+  EXPECT_EQ(b.count("boundary-triangle-not-on-patch", "volume:0"), 1) << describe(b);
   // The missing triangle is named by its vertices.
   std::vector<int> want(removed.v.begin(), removed.v.end());
   std::sort(want.begin(), want.end());
@@ -85,7 +81,7 @@ TEST(Checks, DeletedTriangleFailsBoundary) {
     if (f.kind == "boundary-triangle-not-on-patch") named = f.simplex == want;
   EXPECT_TRUE(named);
   EXPECT_EQ(get(r, "topology").count("betti-mismatch", "patch:4"), 1);
-  EXPECT_EQ(get(r, "manifold").status, CheckStatus::Pass) << dump(get(r, "manifold"));
+  EXPECT_EQ(get(r, "manifold").status, CheckStatus::Pass) << describe(get(r, "manifold"));
 }
 
 TEST(Checks, FlippedTetFailsManifold) {
@@ -93,9 +89,9 @@ TEST(Checks, FlippedTetFailsManifold) {
   std::swap(c.mesh.tets[5].v[0], c.mesh.tets[5].v[1]);
   const auto r = run(c, {"manifold", "boundary", "topology"});
   const auto& m = get(r, "manifold");
-  EXPECT_EQ(m.count("inverted-tet", "volume:0"), 1) << dump(m);
+  EXPECT_EQ(m.count("inverted-tet", "volume:0"), 1) << describe(m);
   // The flipped tet has three interior faces (its fourth is on the boundary).
-  EXPECT_EQ(m.count("inconsistent-orientation", "volume:0"), 3) << dump(m);
+  EXPECT_EQ(m.count("inconsistent-orientation", "volume:0"), 3) << describe(m);
   EXPECT_EQ(m.total_findings, 4);
   EXPECT_EQ(get(r, "boundary").status, CheckStatus::Pass);
   EXPECT_EQ(get(r, "topology").status, CheckStatus::Pass);
@@ -106,7 +102,7 @@ TEST(Checks, DuplicatedTetFailsManifold) {
   c.mesh.tets.push_back(c.mesh.tets[2]);
   const auto r = run(c, {"manifold"});
   const auto& m = get(r, "manifold");
-  EXPECT_EQ(m.count("duplicate-tet", "volume:0"), 1) << dump(m);
+  EXPECT_EQ(m.count("duplicate-tet", "volume:0"), 1) << describe(m);
   EXPECT_EQ(m.status, CheckStatus::Fail);
 }
 
@@ -117,8 +113,8 @@ TEST(Checks, VertexMovedOffPatchFailsVertices) {
   c.mesh.points[v][2] += 0.05;  // into the volume, off the face
   const auto r = run(c, {"vertices"});
   const auto& x = get(r, "vertices");
-  EXPECT_EQ(x.count("vertex-off-patch", "patch:4"), 1) << dump(x);
-  EXPECT_EQ(x.count("point-dimension-mismatch"), 1) << dump(x);
+  EXPECT_EQ(x.count("vertex-off-patch", "patch:4"), 1) << describe(x);
+  EXPECT_EQ(x.count("point-dimension-mismatch"), 1) << describe(x);
   EXPECT_EQ(x.total_findings, 2);
   EXPECT_EQ(x.findings[0].simplex, std::vector<int>{v});
   EXPECT_NEAR(x.figure("max_patch_distance_rel"), 0.05 / std::sqrt(3.0), 1e-9);
@@ -129,7 +125,7 @@ TEST(Checks, VertexMovedOutsideFailsVolume) {
   const int v = cube_vertex(c.psc, kN, 1, 1, 0);
   c.mesh.points[v][2] -= 0.05;
   const auto r = run(c, {"vertices"});
-  EXPECT_EQ(get(r, "vertices").count("vertex-outside-volume", "volume:0"), 1) << dump(get(r, "vertices"));
+  EXPECT_EQ(get(r, "vertices").count("vertex-outside-volume", "volume:0"), 1) << describe(get(r, "vertices"));
 }
 
 TEST(Checks, EdgeJoiningNonAdjacentCurvePointsFailsBoundary) {
@@ -145,13 +141,13 @@ TEST(Checks, EdgeJoiningNonAdjacentCurvePointsFailsBoundary) {
   c.mesh.edges = edges;
   const auto r = run(c, {"boundary", "manifold"});
   const auto& x = get(r, "boundary");
-  EXPECT_EQ(x.count("non-adjacent-edge", "curve:0"), 1) << dump(x);
-  EXPECT_EQ(x.count("curve-gap", "curve:0"), 2) << dump(x);
+  EXPECT_EQ(x.count("non-adjacent-edge", "curve:0"), 1) << describe(x);
+  EXPECT_EQ(x.count("curve-gap", "curve:0"), 2) << describe(x);
   bool named = false;
   for (const auto& f : x.findings)
     if (f.kind == "non-adjacent-edge") named = f.simplex == std::vector<int>{std::min(a, b), std::max(a, b)};
   EXPECT_TRUE(named);
-  EXPECT_EQ(get(r, "manifold").status, CheckStatus::Pass) << dump(get(r, "manifold"));
+  EXPECT_EQ(get(r, "manifold").status, CheckStatus::Pass) << describe(get(r, "manifold"));
 }
 
 TEST(Checks, PatchWithExtraHandleFailsTopology) {
@@ -188,10 +184,10 @@ TEST(Checks, PatchWithExtraHandleFailsTopology) {
   }
   const auto r = run(c, {"topology", "manifold"});
   const auto& x = get(r, "topology");
-  EXPECT_EQ(x.count("betti-mismatch", "patch:4"), 1) << dump(x);
-  EXPECT_EQ(x.count("euler-mismatch", "patch:4"), 1) << dump(x);
-  EXPECT_EQ(get(r, "manifold").count("edge-in-three-triangles"), 0) << dump(get(r, "manifold"));
-  EXPECT_EQ(get(r, "manifold").count("vertex-link-not-disk", "patch:4"), 0) << dump(get(r, "manifold"));
+  EXPECT_EQ(x.count("betti-mismatch", "patch:4"), 1) << describe(x);
+  EXPECT_EQ(x.count("euler-mismatch", "patch:4"), 1) << describe(x);
+  EXPECT_EQ(get(r, "manifold").count("edge-in-three-triangles"), 0) << describe(get(r, "manifold"));
+  EXPECT_EQ(get(r, "manifold").count("vertex-link-not-disk", "patch:4"), 0) << describe(get(r, "manifold"));
   const auto& table = x.details["elements"];
   for (const auto& row : table)
     if (row["element"] == "patch:4") {
@@ -213,7 +209,7 @@ TEST(Checks, PinchedVertexFailsManifold) {
   for (int i = 0; i < 3; ++i) c.mesh.triangles.push_back({{v, base + i, base + (i + 1) % 3}, 4});
   const auto r = run(c, {"manifold"});
   const auto& x = get(r, "manifold");
-  EXPECT_EQ(x.count("vertex-link-not-disk", "patch:4"), 1) << dump(x);
+  EXPECT_EQ(x.count("vertex-link-not-disk", "patch:4"), 1) << describe(x);
   EXPECT_EQ(x.findings.at(0).simplex, std::vector<int>{v});
 }
 
@@ -247,11 +243,11 @@ TEST(Checks, CornerCellOnADetachedVertexFailsIncidences) {
   c.mesh.point_dimension.push_back(0);
   c.mesh.corners[0].vertex = static_cast<int>(c.mesh.points.size()) - 1;
   const auto r = run(c, {"vertices", "topology", "boundary"});
-  EXPECT_EQ(get(r, "vertices").status, CheckStatus::Pass) << dump(get(r, "vertices"));
+  EXPECT_EQ(get(r, "vertices").status, CheckStatus::Pass) << describe(get(r, "vertices"));
   const auto& t = get(r, "topology");
-  for (const char* p : {"patch:0", "patch:2", "patch:4"}) EXPECT_EQ(t.count("incidence-mismatch", p), 1) << p << dump(t);
-  EXPECT_EQ(t.count("betti-mismatch", "complex"), 1) << dump(t);
-  EXPECT_EQ(get(r, "boundary").count("curve-corner-not-end"), 3) << dump(get(r, "boundary"));
+  for (const char* p : {"patch:0", "patch:2", "patch:4"}) EXPECT_EQ(t.count("incidence-mismatch", p), 1) << p << describe(t);
+  EXPECT_EQ(t.count("betti-mismatch", "complex"), 1) << describe(t);
+  EXPECT_EQ(get(r, "boundary").count("curve-corner-not-end"), 3) << describe(get(r, "boundary"));
 }
 
 TEST(Checks, QualityThresholds) {

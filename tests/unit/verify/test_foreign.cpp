@@ -22,11 +22,7 @@
 namespace delpsc {
 namespace {
 
-std::string dump(const CheckResult& c) {
-  std::string s;
-  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
-  return s;
-}
+using testing::describe;
 
 // The cube's mesh as TetGen would give it: no corners, no edges, every
 // triangle and tetrahedron labelled 0 (or 1-based markers of its own).
@@ -51,7 +47,7 @@ TEST(Foreign, CellsAreAssignedByGeometryAndTbpIsNotApplicable) {
   EXPECT_NE(r.notes[0].find("by geometry"), std::string::npos);
   for (const auto& chk : r.checks) {
     if (chk.name == "tbp") EXPECT_EQ(chk.status, CheckStatus::NotApplicable);
-    else EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << dump(chk);
+    else EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << describe(chk);
   }
   EXPECT_TRUE(r.passed());
   EXPECT_NE(report_to_table(r).find("by geometry"), std::string::npos);
@@ -63,7 +59,7 @@ TEST(Foreign, MutatedForeignMeshStillFails) {
   m.triangles.erase(m.triangles.begin() + 4);
   const auto r = verify_mesh(c.psc, m);
   EXPECT_FALSE(r.passed());
-  EXPECT_GT(r.find("boundary")->count("boundary-triangle-not-on-patch", "volume:0"), 0) << dump(*r.find("boundary"));
+  EXPECT_GT(r.find("boundary")->count("boundary-triangle-not-on-patch", "volume:0"), 0) << describe(*r.find("boundary"));
 }
 
 // A Medit file as TetGen writes it (1-based, its own markers).
@@ -177,7 +173,7 @@ TEST(Foreign, CoarseChordsOfACurvedCurveAreItsEdges) {
   const auto r = verify_mesh(psc, m);
   for (const auto& chk : r.checks) {
     if (chk.name != "tbp") {
-      EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << dump(chk);
+      EXPECT_EQ(chk.status, CheckStatus::Pass) << chk.name << "\n" << describe(chk);
     }
   }
   bool six = false;
@@ -186,7 +182,7 @@ TEST(Foreign, CoarseChordsOfACurvedCurveAreItsEdges) {
   // Without side (0, 1) (vertex 1 still meshed), the gap is named.
   m.triangles = {{{1, 2, 3}, 0}, {{1, 3, 4}, 0}, {{1, 4, 5}, 0}, {{0, 4, 5}, 0}};
   const auto broken = verify_mesh(psc, m);
-  EXPECT_EQ(broken.find("boundary")->count("curve-gap", "curve:0"), 1) << dump(*broken.find("boundary"));
+  EXPECT_EQ(broken.find("boundary")->count("curve-gap", "curve:0"), 1) << describe(*broken.find("boundary"));
 }
 
 // Why TetGen's output of part fails `vertices` at the default tolerance:
@@ -204,7 +200,7 @@ TEST(Foreign, TetgenSteinerPointsLeaveThePatchesOnlyWhereTetgenMergesFacets) {
   ASSERT_TRUE(merged.ok) << merged.message;
   const auto a = verify_mesh(psc, merged.mesh, v).checks.at(0);
   EXPECT_EQ(a.status, CheckStatus::Fail);
-  EXPECT_GT(a.count("vertex-off-patch"), 0) << dump(a);
+  EXPECT_GT(a.count("vertex-off-patch"), 0) << describe(a);
   EXPECT_GT(a.figure("max_patch_distance_rel"), 1e-6);
   EXPECT_LT(a.figure("max_patch_distance_rel"), 1e-5);
   options.merge_coplanar_facets = false;
@@ -212,7 +208,7 @@ TEST(Foreign, TetgenSteinerPointsLeaveThePatchesOnlyWhereTetgenMergesFacets) {
   ASSERT_TRUE(kept.ok) << kept.message;
   EXPECT_NE(kept.command.find("-pMq"), std::string::npos) << kept.command;
   const auto b = verify_mesh(psc, kept.mesh, v).checks.at(0);
-  EXPECT_EQ(b.status, CheckStatus::Pass) << dump(b);
+  EXPECT_EQ(b.status, CheckStatus::Pass) << describe(b);
   EXPECT_LT(b.figure("max_patch_distance_rel"), 1e-12);
 }
 

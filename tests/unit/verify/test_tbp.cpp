@@ -12,12 +12,7 @@
 namespace delpsc {
 namespace {
 
-std::string dump(const CheckResult& c) {
-  std::string s;
-  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
-  for (const auto& [k, v] : c.figures) s += k + "=" + std::to_string(v) + " ";
-  return s;
-}
+using testing::describe;
 
 testing::Case blob_case() {
   testing::Case c;
@@ -37,7 +32,7 @@ TEST(Tbp, DenseBlobSamplePassesEveryCheck) {
   VerifyOptions o;
   o.max_findings = 200;
   const auto r = verify_mesh(c.psc, c.mesh, o);
-  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << describe(chk);
   const CheckResult* tbp = r.find("tbp");
   ASSERT_NE(tbp, nullptr);
   EXPECT_EQ(tbp->status, CheckStatus::Pass);
@@ -45,7 +40,7 @@ TEST(Tbp, DenseBlobSamplePassesEveryCheck) {
   // Every (face, element) pair decided: each cell meets the patch in a disk
   // and the volume in a ball, each facet the patch in an arc and the volume in a disk.
   for (const char* u : {"undecided_k2_j2", "undecided_k2_j3", "undecided_k3_j2", "undecided_k3_j3"})
-    EXPECT_EQ(tbp->figure(u), 0.0) << u << "\n" << dump(*tbp);
+    EXPECT_EQ(tbp->figure(u), 0.0) << u << "\n" << describe(*tbp);
   EXPECT_GT(tbp->figure("facet_triangle_segments"), 100.0);
   // Voronoi vertices labelled from the rays inwards agree along every Voronoi edge.
   EXPECT_EQ(tbp->figure("volume_label_conflicts"), 0.0);
@@ -58,7 +53,7 @@ TEST(Tbp, MeshThatIsNotTheRestrictedComplexFails) {
   VerifyOptions o;
   o.checks = {"tbp"};
   const auto r = verify_mesh(c.psc, c.mesh, o);
-  EXPECT_EQ(r.checks.at(0).count("restricted-triangle-missing", "patch:0"), 1) << dump(r.checks.at(0));
+  EXPECT_EQ(r.checks.at(0).count("restricted-triangle-missing", "patch:0"), 1) << describe(r.checks.at(0));
   EXPECT_EQ(r.checks.at(0).total_findings, 1);
 }
 
@@ -74,10 +69,10 @@ TEST(Tbp, VoronoiEdgeCrossingAPatchTwiceFails) {
   const auto r = verify_mesh(c.psc, c.mesh, o);
   const auto& t = r.checks.at(0);
   EXPECT_EQ(t.status, CheckStatus::Fail);
-  EXPECT_GT(t.count("edge-meets-patch-more-than-once", "patch:0"), 0) << dump(t);
+  EXPECT_GT(t.count("edge-meets-patch-more-than-once", "patch:0"), 0) << describe(t);
   EXPECT_GT(t.figure("violations_k1_j2"), 0.0);
   // The top points' cells reach through the bottom too: two disks, two loops (3,2).
-  EXPECT_GT(t.figure("violations_k3_j2"), 0.0) << dump(t);
+  EXPECT_GT(t.figure("violations_k3_j2"), 0.0) << describe(t);
   // Its own restricted complex, so that part agrees.
   EXPECT_EQ(t.figure("restricted_delaunay_mismatches"), 0.0);
 }
@@ -104,7 +99,7 @@ TEST(Tbp, VoronoiEdgeMeetingTwoPatchesFailsP2) {
   std::vector<Point3> both = psc.vertices;
   const auto good = restricted_delaunay_complex(psc, both, std::vector<double>(both.size(), 0.0));
   const auto all = verify_mesh(psc, good);
-  for (const auto& chk : all.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+  for (const auto& chk : all.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << describe(chk);
   for (const auto& row : all.find("topology")->details["elements"])
     if (row["element"] == "volume:0") {
       EXPECT_EQ(row["input_betti"], nlohmann::json::array({1, 0, 1, 0}));
@@ -115,13 +110,13 @@ TEST(Tbp, VoronoiEdgeMeetingTwoPatchesFailsP2) {
   const auto r = verify_mesh(psc, mesh, o);
   const auto& t = r.checks.at(0);
   EXPECT_EQ(t.status, CheckStatus::Fail);
-  EXPECT_GT(t.count("face-meets-non-incident-elements", "patch:0"), 0) << dump(t);
-  EXPECT_GT(t.figure("violations_k1_p2"), 0.0) << dump(t);
+  EXPECT_GT(t.count("face-meets-non-incident-elements", "patch:0"), 0) << describe(t);
+  EXPECT_GT(t.figure("violations_k1_p2"), 0.0) << describe(t);
   bool names_both = false;
   for (const auto& f : t.findings)
     if (f.kind == "face-meets-non-incident-elements" && f.simplex.size() == 3)
       names_both = names_both || (f.message.find("patch:0, patch:1") != std::string::npos);
-  EXPECT_TRUE(names_both) << dump(t);
+  EXPECT_TRUE(names_both) << describe(t);
 }
 
 // A helix from corner:0 to corner:1 (its radius varies, so the sample has
@@ -158,10 +153,10 @@ testing::Case helix_case(int step, double ratio) {
 
 TEST(Tbp, DenseWeightedHelixPasses) {
   const auto c = helix_case(4, 0.6);
-  EXPECT_EQ(c.mesh.edges.size(), 100u) << dump(*verify_mesh(c.psc, c.mesh).find("tbp"));
+  EXPECT_EQ(c.mesh.edges.size(), 100u) << describe(*verify_mesh(c.psc, c.mesh).find("tbp"));
   EXPECT_EQ(c.mesh.corners.size(), 2u);
   const auto r = verify_mesh(c.psc, c.mesh);
-  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << dump(chk);
+  for (const auto& chk : r.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << describe(chk);
 }
 
 TEST(Tbp, CellMeetingTheHelixTwiceFails) {
@@ -175,15 +170,15 @@ TEST(Tbp, CellMeetingTheHelixTwiceFails) {
   o.checks = {"tbp"};
   const auto r = verify_mesh(c.psc, c.mesh, o);
   const auto& t = r.checks.at(0);
-  EXPECT_EQ(t.status, CheckStatus::Fail) << dump(t);
+  EXPECT_EQ(t.status, CheckStatus::Fail) << describe(t);
   // The axis point's cell, and the corners' cells, which the helix leaves and re-enters.
-  ASSERT_EQ(t.count("cell-meets-curve-in-several-arcs", "curve:0"), 3) << dump(t);
+  ASSERT_EQ(t.count("cell-meets-curve-in-several-arcs", "curve:0"), 3) << describe(t);
   std::vector<int> cells;
   for (const auto& f : t.findings)
     if (f.kind == "cell-meets-curve-in-several-arcs") cells.push_back(f.simplex.at(0));
   EXPECT_EQ(cells, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(t.figure("violations_k3_j1"), 3.0);
-  EXPECT_EQ(t.count("facet-meets-curve-more-than-once", "curve:0"), 2) << dump(t);
+  EXPECT_EQ(t.count("facet-meets-curve-more-than-once", "curve:0"), 2) << describe(t);
 }
 
 TEST(Tbp, NotApplicableWithoutWeights) {

@@ -14,13 +14,7 @@
 namespace delpsc {
 namespace {
 
-std::string dump(const CheckResult& c) {
-  std::string s;
-  for (const auto& f : c.findings) s += "[" + f.kind + "] " + f.element + ": " + f.message + "\n";
-  for (const auto& [k, v] : c.figures) s += k + "=" + std::to_string(v) + " ";
-  for (const auto& n : c.notes) s += "\nnote: " + n;
-  return s;
-}
+using testing::describe;
 
 // Far, slightly irregular sites (bisectors with sites near the origin lie
 // about 2 away), so every site set spans space and no cell reaches far.
@@ -105,15 +99,15 @@ TEST(TbpComplexes, FacetCuttingASphereInALoopFails22Only) {
   s.add({0.1, -0.01, 0.01});
   for (const auto& p : kFar) s.add(p);
   const auto t = judge(psc, s);
-  EXPECT_EQ(violations(t), "k2_j2=1") << dump(t);
-  EXPECT_EQ(undecided(t), 0.0) << dump(t);
-  ASSERT_EQ(t.count("facet-meets-patch-in-a-loop", "patch:0"), 1) << dump(t);
+  EXPECT_EQ(violations(t), "k2_j2=1") << describe(t);
+  EXPECT_EQ(undecided(t), 0.0) << describe(t);
+  ASSERT_EQ(t.count("facet-meets-patch-in-a-loop", "patch:0"), 1) << describe(t);
   for (const auto& f : t.findings) {
     if (f.kind == "facet-meets-patch-in-a-loop") {
       EXPECT_EQ(f.simplex, (std::vector<int>{0, 1}));
     }
   }
-  EXPECT_EQ(t.total_findings, 1) << dump(t);
+  EXPECT_EQ(t.total_findings, 1) << describe(t);
 }
 
 // A torus with a hole (its boundary a closed curve) inside one cell but for
@@ -131,9 +125,9 @@ TEST(TbpComplexes, HandleInsideOneCellFails32Only) {
   s.add({3.02, -0.41, 0.03}, 1.41);
   for (int k = 0; k < 3; ++k) s.add(kFar[k]);
   const auto t = judge(psc, s);
-  EXPECT_EQ(violations(t), "k3_j2=1") << dump(t);
-  EXPECT_EQ(undecided(t), 0.0) << dump(t);
-  ASSERT_EQ(t.count("cell-meets-patch-not-in-a-disk", "patch:0"), 1) << dump(t);
+  EXPECT_EQ(violations(t), "k3_j2=1") << describe(t);
+  EXPECT_EQ(undecided(t), 0.0) << describe(t);
+  ASSERT_EQ(t.count("cell-meets-patch-not-in-a-disk", "patch:0"), 1) << describe(t);
   const Finding* f = nullptr;
   for (const auto& x : t.findings)
     if (x.kind == "cell-meets-patch-not-in-a-disk") f = &x;
@@ -149,9 +143,9 @@ TEST(TbpComplexes, ClosedCurveInsideOneCellFails31) {
   s.add({0.01, 0.02, 0.03});
   for (const auto& p : kFar) s.add(p);
   const auto t = judge(psc, s);
-  EXPECT_EQ(violations(t), "k3_j1=1 k3_j2=1") << dump(t);
-  EXPECT_EQ(t.count("cell-meets-curve-in-a-loop", "curve:0"), 1) << dump(t);
-  ASSERT_EQ(t.count("cell-meets-patch-not-in-a-disk", "patch:0"), 1) << dump(t);
+  EXPECT_EQ(violations(t), "k3_j1=1 k3_j2=1") << describe(t);
+  EXPECT_EQ(t.count("cell-meets-curve-in-a-loop", "curve:0"), 1) << describe(t);
+  ASSERT_EQ(t.count("cell-meets-patch-not-in-a-disk", "patch:0"), 1) << describe(t);
   for (const auto& x : t.findings) {
     if (x.kind == "cell-meets-patch-not-in-a-disk") {
       EXPECT_NE(x.message.find("Euler characteristic -1, 1 boundary loop(s)"), std::string::npos) << x.message;
@@ -167,9 +161,9 @@ TEST(TbpComplexes, SolidTorusInsideOneCellFails33) {
   s.add({0.01, 0.02, 0.03});
   for (const auto& p : kFar) s.add(p);
   const auto t = judge(psc, s);
-  EXPECT_EQ(violations(t), "k3_j2=1 k3_j3=1") << dump(t);
-  EXPECT_EQ(undecided(t), 0.0) << dump(t);
-  ASSERT_EQ(t.count("cell-meets-volume-not-in-a-ball", "volume:0"), 1) << dump(t);
+  EXPECT_EQ(violations(t), "k3_j2=1 k3_j3=1") << describe(t);
+  EXPECT_EQ(undecided(t), 0.0) << describe(t);
+  ASSERT_EQ(t.count("cell-meets-volume-not-in-a-ball", "volume:0"), 1) << describe(t);
   for (const auto& x : t.findings) {
     if (x.kind == "cell-meets-volume-not-in-a-ball") {
       EXPECT_EQ(x.simplex, std::vector<int>{0});
@@ -192,10 +186,10 @@ TEST(TbpComplexes, FacetThroughASolidTorusFails23) {
   s.add({0.1, 0.0, 0.0});
   for (const auto& p : kFar) s.add(p);
   const auto t = judge(psc, s);
-  EXPECT_EQ(violations(t), "k2_j2=1 k2_j3=1 k3_j2=2") << dump(t);
-  EXPECT_EQ(t.count("facet-meets-volume-not-in-a-disk", "volume:0"), 1) << dump(t);
-  EXPECT_EQ(t.count("facet-meets-patch-in-several-arcs", "patch:0"), 1) << dump(t);
-  EXPECT_EQ(t.figure("undecided_k3_j3"), 2.0) << dump(t);
+  EXPECT_EQ(violations(t), "k2_j2=1 k2_j3=1 k3_j2=2") << describe(t);
+  EXPECT_EQ(t.count("facet-meets-volume-not-in-a-disk", "volume:0"), 1) << describe(t);
+  EXPECT_EQ(t.count("facet-meets-patch-in-several-arcs", "patch:0"), 1) << describe(t);
+  EXPECT_EQ(t.figure("undecided_k3_j3"), 2.0) << describe(t);
   for (const auto& x : t.findings) {
     if (x.kind == "facet-meets-volume-not-in-a-disk") {
       EXPECT_EQ(x.simplex, (std::vector<int>{0, 1}));
