@@ -63,8 +63,7 @@ void check_curve(const VerifyContext& ctx, int c, CheckResult& r, int& bad) {
   UnionFind uf(static_cast<int>(g.keys.size()));
   for (const auto& owners : vg.owners)
     for (size_t i = 1; i < owners.size(); ++i) uf.unite(owners[0], owners[i]);
-  int comps = 0;
-  for (size_t i = 0; i < g.keys.size(); ++i) comps += uf.find(static_cast<int>(i)) == static_cast<int>(i);
+  const int comps = uf.components(static_cast<int>(g.keys.size()));
   if (comps > 1)
     add_finding(r, ctx, "curve-disconnected", name, {}, "the mesh of " + name + " has " + std::to_string(comps) + " components");
   if (r.total_findings > before) ++bad;
@@ -133,8 +132,7 @@ void check_patch(const VerifyContext& ctx, int p, CheckResult& r, int& bad) {
     UnionFind uf(static_cast<int>(lv.size()));
     auto idx = [&](int w) { return static_cast<int>(std::lower_bound(lv.begin(), lv.end(), w) - lv.begin()); };
     for (const auto& e : link) uf.unite(idx(e[0]), idx(e[1]));
-    int comps = 0;
-    for (size_t a = 0; a < lv.size(); ++a) comps += uf.find(static_cast<int>(a)) == static_cast<int>(a);
+    const int comps = uf.components(static_cast<int>(lv.size()));
     if (comps != 1 || max_degree > 2)
       add_finding(r, ctx, "vertex-link-not-disk", name, {v},
                   "the link of vertex " + std::to_string(v) + " in " + name + " has " + std::to_string(comps) +

@@ -126,9 +126,7 @@ struct NodeGraph {
     auto idx = [&](int n) { return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin()); };
     UnionFind uf(static_cast<int>(nodes.size()));
     for (const auto& a : arcs) uf.unite(idx(a[0]), idx(a[1]));
-    int k = 0;
-    for (size_t i = 0; i < nodes.size(); ++i) k += uf.find(static_cast<int>(i)) == static_cast<int>(i);
-    return k;
+    return uf.components(static_cast<int>(nodes.size()));
   }
   void add(int a, int b) {
     nodes.push_back(a);
@@ -655,7 +653,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
       }
     UnionFind uf(static_cast<int>(pc.tris.size()));
     for (const auto& u : pc.unions) uf.unite(u[0], u[1]);
-    for (size_t i = 0; i < pc.tris.size(); ++i) pc.components += uf.find(static_cast<int>(i)) == static_cast<int>(i);
+    pc.components = uf.components(static_cast<int>(pc.tris.size()));
     pc.loops = boundary.components();
     return pc;
   };
@@ -993,8 +991,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
           const int q = segs[s].p == p ? segs[s].q : segs[s].p;
           uf.unite(static_cast<int>(std::lower_bound(a.tris.begin(), a.tris.end(), segs[s].t) - a.tris.begin()), qindex(q));
         }
-      int comps = 0;
-      for (int i = 0; i < nt; ++i) comps += uf.find(i) == i;
+      int comps = uf.components(nt);
       for (size_t qi = 0; qi < qs.size(); ++qi)
         if (fvol_at(qi)[v].met) comps += uf.find(nt + static_cast<int>(qi)) == nt + static_cast<int>(qi);
       // chi(A) - chi(A n B) = nv - ne + F; chi(B) = facets - edge pieces + vertices inside.

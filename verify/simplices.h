@@ -62,6 +62,12 @@ class UnionFind {
     return x;
   }
   void unite(int a, int b) { parent_[find(a)] = find(b); }
+  // How many sets the elements 0..n-1 fall into.
+  int components(int n) {
+    int k = 0;
+    for (int i = 0; i < n; ++i) k += find(i) == i;
+    return k;
+  }
 
  private:
   std::vector<int> parent_;
