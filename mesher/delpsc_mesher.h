@@ -55,6 +55,7 @@ struct MeshStats {
   long inserted_tet = 0;       // tet orthocenters inserted (Mesh3Complex)
   long skipped_tet = 0;        // orthocenters skipped (encroachment, near a ball)
   long dropped_points = 0;     // refinement points removed by ball refinement
+  long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
   // seconds_setup: incidences and the AABB trees of the input.
   double seconds_setup = 0, seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
          seconds_output = 0;

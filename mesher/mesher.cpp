@@ -110,6 +110,10 @@ class Mesher {
     diag_ = box_.diagonal();
     lambda_ = params.lambda > 0 ? params.lambda : params.lambda_rel * diag_;
     result_.stats.lambda = lambda_;
+    // 1e-10: the intervals of well-shaped cells are far narrower; on
+    // fandisk about one orthocenter in three then goes exact.
+    ortho_tolerance_ = 1e-10;
+    mid_ = {0.5 * (box_.min[0] + box_.max[0]), 0.5 * (box_.min[1] + box_.max[1]), 0.5 * (box_.min[2] + box_.max[2])};
     // Voronoi edges near the surface are about lambda long.
     domain_.build_grid(lambda_);
     apexes_ = find_apexes(psc, inc_);
@@ -171,12 +175,21 @@ class Mesher {
       if (CGAL::orientation(v[0]->point().point(), v[1]->point().point(), v[2]->point().point(),
                             v[3]->point().point()) == CGAL::NEGATIVE)
         std::swap(v[2], v[3]);
-      l.ortho = rt_.geom_traits().construct_weighted_circumcenter_3_object()(
-          v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point());
+      l.ortho = accurate_orthocenter(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point());
       l.has_ortho = true;
     }
     return l.ortho;
   }
+  // The orthocenter to within ortho_tolerance_ (certified by interval
+  // arithmetic), exact where the intervals are wider. CGAL's robust
+  // construction only promises a point inside the orthosphere: on a sliver
+  // (four nearly cocircular surface samples) that can be far from the true
+  // orthocenter, on the wrong side of the patch, and the restricted facets
+  // come out wrong.
+  P3 accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP& s) const;
+  double ortho_tolerance_ = 0;  // relative to diag_ + the distance from mid_
+  Point3 mid_{0, 0, 0};         // the centre of the input's bounding box
+  mutable long exact_orthocenters_ = 0;
   Hits restrict_facet(const Facet& f) const;
   using OldFacets = std::vector<std::pair<Key, Hits>>;
   void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
@@ -260,6 +273,29 @@ class Mesher {
   std::unordered_map<std::array<long, 3>, std::vector<int>, CellHash> ball_grid_;
   MeshResult result_;
 };
+
+P3 Mesher::accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP& s) const {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    using I = CGAL::Interval_nt<false>;
+    I nx, ny, nz, den;
+    CGAL::determinants_for_weighted_circumcenterC3(
+        I(p.x()), I(p.y()), I(p.z()), I(p.weight()), I(q.x()), I(q.y()), I(q.z()), I(q.weight()), I(r.x()), I(r.y()),
+        I(r.z()), I(r.weight()), I(s.x()), I(s.y()), I(s.z()), I(s.weight()), nx, ny, nz, den);
+    if (den.inf() > 0 || den.sup() < 0) {
+      const I inv = I(1) / (I(2) * den);
+      const I x = I(p.x()) + nx * inv, y = I(p.y()) - ny * inv, z = I(p.z()) + nz * inv;
+      // Far from the domain (cells of the far-away box) an error relative to
+      // the distance moves the crossings near the domain no more.
+      const double far = std::max({std::abs(x.inf() - mid_[0]), std::abs(y.inf() - mid_[1]), std::abs(z.inf() - mid_[2])});
+      const double tol = ortho_tolerance_ * (diag_ + far);
+      if (x.sup() - x.inf() <= tol && y.sup() - y.inf() <= tol && z.sup() - z.inf() <= tol)
+        return P3(0.5 * (x.inf() + x.sup()), 0.5 * (y.inf() + y.sup()), 0.5 * (z.inf() + z.sup()));
+    }
+  }
+  ++exact_orthocenters_;
+  return rt_.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r, s, true);
+}
 
 Hits Mesher::restrict_facet(const Facet& f) const {
   Hits hits;
@@ -1016,6 +1052,7 @@ MeshResult Mesher::run() {
   output();
   result_.stats.seconds_output = lap();
   result_.stats.protecting_balls = static_cast<long>(protection_->balls().size());
+  result_.stats.exact_orthocenters = exact_orthocenters_;
   result_.stats.ball_refinements = std::max(result_.stats.ball_refinements, protection_->refinements());
   if (!budget_message_.empty()) {
     result_.status = MeshStatus::BudgetExhausted;

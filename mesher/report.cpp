@@ -70,6 +70,7 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"ball_refinements", s.ball_refinements},
         {"rebuilds", s.rebuilds},
         {"dropped_points", s.dropped_points},
+        {"exact_orthocenters", s.exact_orthocenters},
         {"protecting_balls", s.protecting_balls}}},
       {"seconds",
        {{"setup", s.seconds_setup},
