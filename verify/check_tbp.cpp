@@ -72,7 +72,6 @@ using BP = Rt::Bare_point;
 using VH = Rt::Vertex_handle;
 using CH = Rt::Cell_handle;
 
-Point3 pl(const BP& p) { return {p.x(), p.y(), p.z()}; }
 
 // Element of the PSC: (dimension, id).
 using Elem = std::pair<int, int>;
@@ -189,7 +188,16 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   std::vector<CH> cell_of(ncells);
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) cell_of[c->info()] = c;
   std::map<std::array<int, 4>, int> restricted_tets;  // sorted tet -> volume
-  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) ortho[c->info()] = pl(rt.dual(c));
+  auto site = [](VH v) {
+    const auto& p = v->point();
+    return PowerSite{p.point().x(), p.point().y(), p.point().z(), p.weight()};
+  };
+  // Orthocenters certified to within rounding (CGAL's rt.dual(c) may be far
+  // off on a sliver): the rounded Voronoi edges propose the exact tests.
+  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
+    const auto o = power_orthocenter(site(c->vertex(0)), site(c->vertex(1)), site(c->vertex(2)), site(c->vertex(3)));
+    ortho[c->info()] = {o[0], o[1], o[2]};
+  }
 
   // The input as a complex: triangles (global ids), edges (with the
   // triangles using them; curve edges too), vertices.
@@ -248,10 +256,6 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   // bnode_first[e] + k.
   std::vector<int> walk_off(nedges + 1, 0), walk_cells;
   int walk_ties = 0, walk_stalls = 0;
-  auto site = [](VH v) {
-    const auto& p = v->point();
-    return PowerSite{p.point().x(), p.point().y(), p.point().z(), p.weight()};
-  };
   {
     std::vector<VH> adj;
     std::vector<PowerSite> sites;
@@ -287,7 +291,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   struct VFacet {
     std::array<int, 3> key;
     int c0, c1;  // cell indices at its ends (c0 finite; c1 the infinite cell for a ray)
-    std::vector<std::pair<int, double>> hits;  // (global triangle, t from c0), by t
+    std::vector<std::pair<int, double>> hits;  // (global triangle, t: position along the edge from c0 to c1), by t
     int cnode_first;
     double merge;  // crossings of one patch closer than this in t are one (through a shared edge or vertex)
   };
@@ -301,6 +305,8 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   std::vector<std::set<std::array<int, 3>>> restricted_tris(psc.patches.size());
   std::vector<std::vector<std::pair<int, int>>> facet_patch_hits;  // per Voronoi edge: (patch, crossings)
   int next_cnode = cnode_base;
+  const Box3 box = bounding_box(psc.vertices);
+  const Point3 domain_mid{0.5 * (box.min[0] + box.max[0]), 0.5 * (box.min[1] + box.max[1]), 0.5 * (box.min[2] + box.max[2])};
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f) {
     CH c = f->first;
     int i = f->second;
@@ -316,26 +322,6 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     vf.key = sorted_key(vf.key);
     vf.c0 = c->info();
     vf.c1 = nb->info();
-    double scale = 1;
-    std::vector<TriangleHit> th;
-    Point3 src = ortho[vf.c0], dir{0, 0, 0};
-    if (!rt.is_infinite(nb)) {
-      const Point3& b = ortho[vf.c1];
-      dir = {b[0] - src[0], b[1] - src[1], b[2] - src[2]};
-      scale = std::hypot(dir[0], dir[1], dir[2]);
-      th = g.segment_triangle_hits(src, b);
-    } else {
-      const CGAL::Object d = rt.dual(Rt::Facet(c, i));
-      if (const K::Ray_3* ray = CGAL::object_cast<K::Ray_3>(&d)) {
-        const auto v = ray->to_vector();
-        const double len = std::sqrt(v.squared_length());
-        dir = {v.x() / len, v.y() / len, v.z() / len};
-        th = g.ray_triangle_hits(src, dir);
-      }
-    }
-    // The rounded edge's hits propose; the exact test decides, on them and on
-    // every triangle sharing a vertex with them (where rounding may have
-    // moved the crossing to a neighbour).
     PowerSite sp[3];
     for (int j = 0, k = 0; j < 4; ++j)
       if (j != i) sp[k++] = site(c->vertex(j));
@@ -345,6 +331,41 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     if (!rt.is_infinite(nb)) {
       s1v = site(nb->vertex(nb->index(c)));
       s1 = &s1v;
+    }
+    // The rounded edge proposes triangles; the exact test decides, on them and
+    // on every triangle sharing a vertex with them (where rounding may have
+    // moved the crossing to a neighbour). The edge lies on the line of equal
+    // power to its three sites, along the facet's normal n (oriented away
+    // from the apex s0): {C + t n : t0 <= t <= t1}, with C the line's point
+    // nearest the domain's centre. Near-flat cells have their orthocenters
+    // (the ends t0, t1) astronomically far away, where a rounded segment
+    // between them, or a ray from there, misses the domain entirely: the
+    // proposal is the line's piece within a diagonal of the centre.
+    const auto C = voronoi_line_point(sp[0], sp[1], sp[2], domain_mid);
+    Point3 dir;
+    {
+      const K::Vector_3 e1(sp[1].x - sp[0].x, sp[1].y - sp[0].y, sp[1].z - sp[0].z);
+      const K::Vector_3 e2(sp[2].x - sp[0].x, sp[2].y - sp[0].y, sp[2].z - sp[0].z);
+      K::Vector_3 n = CGAL::cross_product(e1, e2);
+      if (n * K::Vector_3(s0.x - sp[0].x, s0.y - sp[0].y, s0.z - sp[0].z) > 0) n = -n;
+      const double len = std::sqrt(n.squared_length());
+      dir = {n.x() / len, n.y() / len, n.z() / len};
+    }
+    auto along = [&](const std::array<double, 3>& x) {
+      return (x[0] - C[0]) * dir[0] + (x[1] - C[1]) * dir[1] + (x[2] - C[2]) * dir[2];
+    };
+    // Rounding may move the ends past each other on a very short edge: the
+    // proposal is widened a little; the exact test only confirms.
+    const double reach = g.diagonal(), slack = 1e-9 * reach;
+    double t0 = along(ortho[vf.c0]);
+    double t1 = rt.is_infinite(nb) ? std::numeric_limits<double>::infinity() : along(ortho[vf.c1]);
+    if (t0 > t1) std::swap(t0, t1);  // a segment only: a ray's t1 is infinite
+    t0 = std::max(t0 - slack, -reach);
+    t1 = std::min(t1 + slack, reach);
+    std::vector<TriangleHit> th;
+    if (t0 <= t1) {
+      auto at = [&](double t) { return Point3{C[0] + t * dir[0], C[1] + t * dir[1], C[2] + t * dir[2]}; };
+      th = g.segment_triangle_hits(at(t0), at(t1));
     }
     // The rounded hits are tested first; where one is not confirmed as a hit
     // inside its triangle, every triangle sharing a vertex with it is tested.
@@ -371,10 +392,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     for (const auto& [t, x] : tested) {
       if (x.kind == EdgeTriangleCrossing::Miss) continue;
       if (x.kind == EdgeTriangleCrossing::Boundary) ++boundary_crossings;
-      double along = 0;
-      for (int k = 0; k < 3; ++k) along += (x.x[k] - src[k]) * dir[k];
-      const double tt = !rt.is_infinite(nb) ? (scale > 0 ? along / (scale * scale) : 0) : along;
-      th.push_back({tri_patch[t], t - tri_offset[tri_patch[t]], tt});
+      th.push_back({tri_patch[t], t - tri_offset[tri_patch[t]], along(x.x)});
     }
     std::sort(th.begin(), th.end(), [](const TriangleHit& a, const TriangleHit& b) {
       return a.t != b.t ? a.t < b.t : (a.patch != b.patch ? a.patch < b.patch : a.triangle < b.triangle);
@@ -386,7 +404,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     facet_of[static_cast<size_t>(c->info()) * 4 + i] = id;
     facet_of[static_cast<size_t>(nb->info()) * 4 + nb->index(c)] = id;
 
-    vf.merge = 1e-12 * g.diagonal() / (scale > 0 ? scale : 1);
+    vf.merge = 1e-12 * g.diagonal();
     vfacets.push_back(std::move(vf));
   }
 

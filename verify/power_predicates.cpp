@@ -13,6 +13,8 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
 
+#include <algorithm>
+#include <cmath>
 #include <type_traits>
 
 namespace delpsc {
@@ -128,7 +130,78 @@ bool crossing_signs(const PowerSite& p, const PowerSite& q, const PowerSite& r, 
   return true;
 }
 
+// Points of equal power to sites: solutions of three linear equations
+// m_k . y = h_k, by Cramer's rule y = Y / d with Y = h_0 (m_1 x m_2) +
+// h_1 (m_2 x m_0) + h_2 (m_0 x m_1) and d = m_0 . (m_1 x m_2). The rows: the
+// bisector of p and u is 2 y.(u - p) = l_u - l_p (l = |site|^2 - w); the
+// plane through m across the Voronoi edge of p, q, r is n.y = n.m with
+// n = (q - p) x (r - p).
+template <typename N>
+void power_center_fraction(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
+                           const std::array<double, 3>& m_point, std::array<N, 3>& Y, N& d) {
+  using V = std::array<N, 3>;
+  auto diff = [&](const PowerSite& u) -> V { return V{N(u.x) - N(p.x), N(u.y) - N(p.y), N(u.z) - N(p.z)}; };
+  auto lift = [](const PowerSite& u) -> N { return N(u.x) * N(u.x) + N(u.y) * N(u.y) + N(u.z) * N(u.z) - N(u.w); };
+  auto cross = [](const V& a, const V& b) -> V {
+    return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  auto twice = [](const V& a) -> V { return V{N(2) * a[0], N(2) * a[1], N(2) * a[2]}; };
+  const N lp = lift(p);
+  std::array<V, 3> m;
+  std::array<N, 3> h;
+  m[0] = twice(diff(q)), h[0] = lift(q) - lp;
+  m[1] = twice(diff(r)), h[1] = lift(r) - lp;
+  if (s) {
+    m[2] = twice(diff(*s)), h[2] = lift(*s) - lp;
+  } else {
+    m[2] = cross(diff(q), diff(r));
+    h[2] = m[2][0] * N(m_point[0]) + m[2][1] * N(m_point[1]) + m[2][2] * N(m_point[2]);
+  }
+  const V c12 = cross(m[1], m[2]), c20 = cross(m[2], m[0]), c01 = cross(m[0], m[1]);
+  d = m[0][0] * c12[0] + m[0][1] * c12[1] + m[0][2] * c12[2];
+  for (int k = 0; k < 3; ++k) Y[k] = h[0] * c12[k] + h[1] * c20[k] + h[2] * c01[k];
+}
+
+// Y / d rounded: from intervals when they are narrow (relative 1e-13 of the
+// largest coordinate involved), else from exact rationals.
+std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
+                                   const std::array<double, 3>& m) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    std::array<I, 3> Y;
+    I d;
+    power_center_fraction<I>(p, q, r, s, m, Y, d);
+    if (d.inf() > 0 || d.sup() < 0) {
+      std::array<double, 3> x;
+      double magnitude = 0, width = 0;
+      for (int k = 0; k < 3; ++k) {
+        const I y = Y[k] / d;
+        x[k] = 0.5 * (y.inf() + y.sup());
+        width = std::max(width, y.sup() - y.inf());
+        magnitude = std::max(magnitude, std::abs(x[k]));
+      }
+      for (const PowerSite* u : {&p, &q, &r, s})
+        if (u) magnitude = std::max({magnitude, std::abs(u->x), std::abs(u->y), std::abs(u->z)});
+      if (!s) magnitude = std::max({magnitude, std::abs(m[0]), std::abs(m[1]), std::abs(m[2])});
+      if (width <= 1e-13 * magnitude) return x;
+    }
+  }
+  std::array<Q, 3> Y;
+  Q d;
+  power_center_fraction<Q>(p, q, r, s, m, Y, d);
+  return {CGAL::to_double(Y[0] / d), CGAL::to_double(Y[1] / d), CGAL::to_double(Y[2] / d)};
+}
+
 }  // namespace
+
+std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s) {
+  return power_center(p, q, r, &s, {0, 0, 0});
+}
+
+std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
+                                         const std::array<double, 3>& m) {
+  return power_center(p, q, r, nullptr, m);
+}
 
 EdgeTriangleCrossing voronoi_edge_meets_triangle(const PowerSite& p, const PowerSite& q, const PowerSite& r,
                                                  const PowerSite& s0, const PowerSite* s1, const std::array<double, 3>& a,

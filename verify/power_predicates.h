@@ -39,4 +39,18 @@ EdgeTriangleCrossing voronoi_edge_meets_triangle(const PowerSite& p, const Power
                                                  const PowerSite& s0, const PowerSite* s1, const std::array<double, 3>& a,
                                                  const std::array<double, 3>& b, const std::array<double, 3>& c);
 
+// The orthocenter of four sites (the point of equal power to all four),
+// rounded from an interval evaluation when the intervals are narrow and from
+// exact rationals otherwise. CGAL's robust construction only promises a point
+// inside the orthosphere, which on a sliver can be far off: the rounded
+// Voronoi edges the exact tests start from must start in the right place.
+// Precondition: the four centres are not coplanar.
+std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s);
+
+// The point of the line of equal power to three sites (which holds their
+// Voronoi edge; it runs along the normal of the centres' plane) nearest to m.
+// Rounded like power_orthocenter. Precondition: the centres are not collinear.
+std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
+                                         const std::array<double, 3>& m);
+
 }  // namespace delpsc

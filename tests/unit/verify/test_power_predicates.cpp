@@ -53,5 +53,41 @@ TEST(PowerPredicates, VoronoiEdgeAgainstTriangles) {
   EXPECT_DOUBLE_EQ(hit.x[2], 0.5);
 }
 
+// Four samples of a flat face, one a single ulp off its plane y = 1.43...,
+// with two weighted curve points: a sliver. Its exact orthocenter (checked
+// with rational arithmetic) lies 0.017 above the plane; CGAL's robust
+// construction, which only promises a point inside the orthosphere, put it
+// 0.032 below, on the wrong side of the patch.
+TEST(PowerPredicates, OrthocenterOfASliverIsExact) {
+  const double w61 = 0.054897582400320291, w62 = 0.054897582400320249;
+  const PowerSite a{0.92566141337848007, 1.4309013659177747, 0.36025673569805777, w61 * w61};
+  const PowerSite b{0.92566141337848007, 1.4309013659177747, 0.26798286984898256, w62 * w62};
+  const PowerSite c{0.71749228498511075, 1.4309013659177747, 0.42104179676180908, 0};
+  const PowerSite d{0.71749228498511075, 1.4309013659177749, 0.20719780878523117, 0};
+  const auto o = power_orthocenter(a, b, c, d);
+  EXPECT_NEAR(o[0], 0.7919916727744836, 1e-15);
+  EXPECT_NEAR(o[1], 1.4483653513993044, 1e-15);
+  EXPECT_NEAR(o[2], 0.31411980277352014, 1e-15);
+  // Any order of the sites gives the same point.
+  const auto o2 = power_orthocenter(d, c, a, b);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(o2[k], o[k], 1e-15);
+}
+
+// The line of equal power to the sites of VoronoiEdgeAgainstTriangles is
+// x = y = 1; its point nearest (5, -3, 7) is (1, 1, 7).
+TEST(PowerPredicates, VoronoiLinePointNearestAPoint) {
+  const PowerSite p{0, 0, 0, 0}, q{2, 0, 0, 0}, r{0, 2, 0, 0};
+  const auto x = voronoi_line_point(p, q, r, {5, -3, 7});
+  EXPECT_DOUBLE_EQ(x[0], 1.0);
+  EXPECT_DOUBLE_EQ(x[1], 1.0);
+  EXPECT_DOUBLE_EQ(x[2], 7.0);
+  // A weight moves the line: with w_p = 1 the bisector of p and q is
+  // 2 x . (q - p) = (|q|^2 - 0) - (0 - 1) = 5, so x = y = 1.25.
+  const auto y = voronoi_line_point(PowerSite{0, 0, 0, 1}, q, r, {0, 0, 0});
+  EXPECT_DOUBLE_EQ(y[0], 1.25);
+  EXPECT_DOUBLE_EQ(y[1], 1.25);
+  EXPECT_DOUBLE_EQ(y[2], 0.0);
+}
+
 }  // namespace
 }  // namespace delpsc
