@@ -5,6 +5,7 @@ add_library(delpsc_mesher
   protection.cpp
   polyline.cpp
   apex_sizing.cpp
+  ball_topology.cpp
   disk_condition.cpp
   report.cpp
 )

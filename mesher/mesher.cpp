@@ -20,6 +20,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
 #include "mesher/apex_sizing.h"
+#include "mesher/ball_topology.h"
 #include "mesher/delpsc_mesher.h"
 #include "mesher/disk_condition.h"
 #include "mesher/domain.h"
@@ -105,7 +106,12 @@ bool same_patches(const Hits& a, const Hits& b) {
 class Mesher {
  public:
   Mesher(const Psc& psc, const MeshParameters& params)
-      : psc_(psc), params_(params), start_(Clock::now()), inc_(derive_incidences(psc)), domain_(psc, inc_) {
+      : psc_(psc),
+        params_(params),
+        start_(Clock::now()),
+        inc_(derive_incidences(psc)),
+        domain_(psc, inc_),
+        ball_topology_(psc) {
     box_ = bounding_box(psc.vertices);
     diag_ = box_.diagonal();
     lambda_ = params.lambda > 0 ? params.lambda : params.lambda_rel * diag_;
@@ -207,6 +213,7 @@ class Mesher {
   enum class Outcome { Inserted, BallRefined, Skipped, Failed };
   Outcome try_insert_surface_point(const Hit& h, const Key& facet, CH hint, bool disk);
   bool mesh2();
+  bool repairs_cannot_help(int v);
   int seed_empty_patches();
   // --- Mesh3Complex
   void label_cells();
@@ -220,6 +227,7 @@ class Mesher {
   Clock::time_point start_;  // before the incidences and AABB trees: their building counts
   Incidences inc_;
   Domain domain_;
+  BallTopology ball_topology_;
   Box3 box_;
   double diag_ = 1, lambda_ = 1;
   std::vector<Apex> apexes_;  // cone apexes: the size bound shrinks towards them
@@ -262,7 +270,9 @@ class Mesher {
   // Max-size first; ties by key (deterministic).
   using SizeItem = std::pair<double, Key>;
   std::priority_queue<SizeItem> size_queue_;
-  std::vector<int> dc_attempts_;
+  // Per protecting ball (index into balls()), whether its neighbourhood
+  // passed repairs_cannot_help()'s test: -1 not asked yet, 0 no, 1 yes.
+  std::vector<signed char> ball_settled_;
   double ball_grid_cell_ = 1;
   struct CellHash {
     size_t operator()(const std::array<long, 3>& c) const {
@@ -423,7 +433,6 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
     }
   const int id = add_record(rec);
   in_dirty_.push_back(false);
-  dc_attempts_.push_back(0);
   umbrella_keys_.emplace_back();
   VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first,
                             boundary.second);
@@ -471,7 +480,6 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   dirty_ = {};
   starved_.clear();
   in_dirty_.clear();
-  dc_attempts_.clear();
   umbrella_keys_.clear();
   size_queue_ = {};
   ++result_.stats.rebuilds;
@@ -559,7 +567,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   for (auto& r : records_)
     if (r.vh == VH()) r.dim = -1;
   in_dirty_.assign(records_.size(), false);
-  dc_attempts_.assign(records_.size(), 0);
+  ball_settled_.assign(balls.size(), -1);
   umbrella_keys_.assign(records_.size(), {});
   for (auto it = rt_.finite_facets_begin(); it != rt_.finite_facets_end(); ++it)
     store_facet(*it, nullptr, nullptr);
@@ -652,6 +660,39 @@ Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet,
   return Outcome::Inserted;
 }
 
+// v, a weighted point, fails the Disk Condition although every triangle of
+// its umbrella is smaller than its ball's radius r. Each repair inserts the
+// point realising the largest size(t, sigma) at v, so the sizes shrink and
+// v's restricted Voronoi cell closes in on its ball: once the sizes are below
+// r it lies within about B(v, 2r), the ball of Lemma 5.2(ii) for a weighted
+// point (lambda -> 0), and it tends to B_v cut with the domain (unweighted
+// points stay out of the balls, and the facet between v and a weighted
+// neighbour keeps the lens of their two balls whatever is inserted). From
+// then on the geometry inside B(v, 2r) decides whether the condition can
+// hold. Lemma 5.2, and with it Theorem 5.1's termination, assumes protection
+// property 3(b) there: the curve through v meets the ball in one open arc,
+// every incident patch in a disk. When that fails the failure is the ball's
+// and further points only crowd its boundary (box-with-holes s204683: a rim
+// ball 1.1 times its hole's radius, B(v, 2r) holds the whole rim and an
+// annulus of the face; 5000 repairs took the sizes to 1e-3 r, the umbrella
+// to 4800 triangles, without a change of verdict): only a smaller ball helps,
+// as in the practical DelPSC, which refines a ball when refinement closes in
+// on it. When property 3(b) holds the failure is one of resolution and
+// repairs go on: two patches at a small angle must be told apart on the
+// ball's boundary (wedge-1deg's corner holds after 565 repairs at sizes of
+// 0.004 r). Per ball, decided once per rebuild; true means refine the ball.
+bool Mesher::repairs_cannot_help(int v) {
+  const VertexRecord& r = records_[v];
+  signed char& settled = ball_settled_[r.ball];
+  if (settled < 0) {
+    const double R = 2 * r.w;
+    bool ok = r.dim != 1 || ball_topology_.curve_is_arc(r.element, r.p, R);
+    for (int s : r.traits.patches) ok = ok && ball_topology_.patch_is_disk(s, r.p, R);
+    settled = ok ? 1 : 0;
+  }
+  return settled == 0;
+}
+
 bool Mesher::mesh2() {
   phase_ = "surface";
   const auto traits = [this](int q) -> const VertexTraits& { return records_[q].traits; };
@@ -676,19 +717,31 @@ bool Mesher::mesh2() {
         if (!best || h->size > best->size || (h->size == best->size && k < best_key))
           best = h, best_key = k;
       const int ball = records_[v].ball;
-      const bool stuck = ++dc_attempts_[v] > 5000;
-      if (!best && verdict == DiskVerdict::Empty && !stuck) {
+      // best is the largest size(t, sigma) at v. Repairs at a weighted point
+      // stop helping once they work inside its ball's scale and the ball's
+      // own neighbourhood is at fault (repairs_cannot_help), or once they
+      // work below the floor radius of ball refinement, the finest scale the
+      // run resolves.
+      const char* why = "no candidate";
+      bool stuck = false;
+      if (best && ball >= 0) {
+        if (best->size < records_[v].w && repairs_cannot_help(v))
+          stuck = true, why = "no progress: protection property 3(b) fails in B(p, 2r)";
+        else if (best->size < params_.ball_floor_rel * diag_)
+          stuck = true, why = "no progress: sizes below the ball floor";
+      }
+      if (!best && verdict == DiskVerdict::Empty) {
         // No triangle at all at p yet: it may get some as the surface
         // refines; seed_empty_patches() helps at the end if not.
         starved_.push_back(v);
         continue;
       }
       if ((!best || stuck) && ball >= 0) {
-        // Nothing to insert (or repairs do not converge) at a weighted
+        // Nothing to insert (or repairs make no progress) at a weighted
         // point: the balls around it are too big.
         if (std::getenv("DELPSC_DEBUG"))
           std::fprintf(stderr, "ball refinement at %d (%d:%d r=%g): %s, %s\n", v, records_[v].dim, records_[v].element,
-                       records_[v].w, verdict_name(verdict), stuck ? "stuck" : "no candidate");
+                       records_[v].w, verdict_name(verdict), why);
         ++result_.stats.ball_refinements;
         std::vector<VertexRecord> keep;
         for (const VertexRecord& k : records_)

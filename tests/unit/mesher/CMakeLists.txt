@@ -17,3 +17,6 @@ delpsc_add_gtest(test_triangle_grid LABELS unit
 delpsc_add_gtest(test_apex_sizing LABELS unit
   SOURCES test_apex_sizing.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_generators)
+delpsc_add_gtest(test_disk_progress LABELS unit
+  SOURCES test_disk_progress.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_generators)
