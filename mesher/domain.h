@@ -93,6 +93,14 @@ class Domain final : public SizingOracle {
     tri_tree_.all_intersections(s, std::back_inserter(hits));
     for (const auto& h : hits) add(boost::optional<decltype(h.first)>(h.first), tri_index(h.second));
   }
+  // Frees the trees and the grid once refinement is over: only triangle()
+  // and tri_patch() answer afterwards.
+  void release_search_structures() {
+    tri_tree_ = TriTree();
+    seg_tree_ = SegTree();
+    grid_ = TriangleGrid();
+    std::vector<int>().swap(candidates_);
+  }
   int tri_index(TriIt it) const { return static_cast<int>(it - tris_.begin()); }
   int tri_patch(int tri) const { return tri_patch_[tri]; }
   const K::Triangle_3& triangle(int tri) const { return tris_[tri]; }

@@ -7,10 +7,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cmath>
+#include <deque>
 #include <map>
+#include <memory>
 #include <queue>
 #include <set>
 #include <unordered_map>
+#if defined(__GLIBC__)
+#include <malloc.h>  // malloc_trim
+#endif
 
 #include <boost/container/small_vector.hpp>
 
@@ -34,24 +39,37 @@ namespace {
 
 using Traits = CGAL::Robust_weighted_circumcenter_filtered_traits_3<K>;
 using WP = Traits::Weighted_point_3;
-using Vb0 = CGAL::Regular_triangulation_vertex_base_3<Traits>;
-// Info with defaults: CGAL leaves a plain int uninitialised (the infinite
-// vertex, fresh cells), which would make runs differ.
-struct VertexId { int id = -1; };
-// The orthocenter is cached per cell, computed from the vertices sorted by
-// id: CGAL's own vertex order inside a cell may differ between runs and
-// move the last bits.
-struct CellLabel {
-  K::Point_3 ortho;
-  int id = -2;
-  int stamp = -1;  // marks cells already visited in one star walk
-  // Bit i: the facet opposite vertex i may be restricted (set whenever it
-  // becomes so, on both of its cells; never cleared while the cell lives),
-  // so only these facets need a look in the table.
-  unsigned char maybe_restricted = 0;
-  bool has_ortho = false;
+// The vertex: CGAL's Regular_triangulation_vertex_base_3 with the mesher's
+// id in the tail padding of the TDS base (after its cell handle and flag),
+// 48 bytes instead of 56. The id defaults to -1: CGAL leaves a plain int
+// uninitialised (the infinite vertex), which would make runs differ.
+template <class DSVb = CGAL::Triangulation_ds_vertex_base_3<>>
+class MesherVertex : public DSVb {
+ public:
+  using typename DSVb::Cell_handle;
+  using Geom_traits = Traits;
+  using Point = Traits::Weighted_point_3;
+  template <class TDS2>
+  struct Rebind_TDS {
+    using Other = MesherVertex<typename DSVb::template Rebind_TDS<TDS2>::Other>;
+  };
+  MesherVertex() : DSVb() {}
+  explicit MesherVertex(const Point& p) : DSVb(), p_(p) {}
+  MesherVertex(const Point& p, Cell_handle c) : DSVb(c), p_(p) {}
+  explicit MesherVertex(Cell_handle c) : DSVb(c), p_() {}
+  const Point& point() const { return p_; }
+  Point& point() { return p_; }
+  void set_point(const Point& p) { p_ = p; }
+  // v->info().id: read as the Info of a vertex with info.
+  MesherVertex& info() { return *this; }
+  const MesherVertex& info() const { return *this; }
+
+  int id = -1;  // index into Mesher::records_
+
+ private:
+  Point p_;
 };
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<VertexId, Traits, Vb0>;
+using Vb = MesherVertex<>;
 // Hidden points are discarded: an empty container in their place keeps 24
 // bytes of std::list out of every cell.
 struct NoHiddenPoints {
@@ -64,8 +82,44 @@ struct NoHiddenPoints {
 };
 using Cb0 = CGAL::Regular_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_3<Traits>,
                                                     CGAL::Discard_hidden_points, NoHiddenPoints>;
-using Cb = CGAL::Triangulation_cell_base_with_info_3<CellLabel, Traits, Cb0>;
+// The mesher's data per cell, as members of the cell itself rather than one
+// Info struct (Triangulation_cell_base_with_info_3): the two flag bytes and
+// the label then fill the tail padding of CGAL's base (4 + 4 handles, the
+// TDS's conflict byte, the empty hidden-point container), and a cell takes
+// 96 bytes instead of 112. The cells are the mesher's largest structure.
+template <class Base>
+class MesherCell : public Base {
+ public:
+  using typename Base::Cell_handle;
+  using typename Base::Vertex_handle;
+  template <class TDS2>
+  struct Rebind_TDS {
+    using Other = MesherCell<typename Base::template Rebind_TDS<TDS2>::Other>;
+  };
+  MesherCell() : Base() {}
+  MesherCell(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3) : Base(v0, v1, v2, v3) {}
+  MesherCell(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3, Cell_handle n0,
+             Cell_handle n1, Cell_handle n2, Cell_handle n3)
+      : Base(v0, v1, v2, v3, n0, n1, n2, n3) {}
+  // c->info().id etc.: the fields read as the Info of a cell with info.
+  MesherCell& info() { return *this; }
+  const MesherCell& info() const { return *this; }
+
+  // Bit i: the facet opposite vertex i may be restricted (set whenever it
+  // becomes so, on both of its cells; never cleared while the cell lives),
+  // so only these facets need a look in the table.
+  unsigned char maybe_restricted = 0;
+  bool has_ortho = false;
+  int id = -2;  // the volume label (Mesh3Complex), -1 outside, -2 not yet known
+  // The orthocenter is cached per cell, computed from the vertices sorted by
+  // id: CGAL's own vertex order inside a cell may differ between runs and
+  // move the last bits.
+  K::Point_3 ortho;
+};
+using Cb = MesherCell<Cb0>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+static_assert(sizeof(Tds::Cell) <= 96, "the cell's fields no longer fit CGAL's tail padding");
+static_assert(sizeof(Tds::Vertex) <= 48, "the vertex id no longer fits CGAL's tail padding");
 using RT = CGAL::Regular_triangulation_3<Traits, Tds>;
 using VH = RT::Vertex_handle;
 using CH = RT::Cell_handle;
@@ -73,28 +127,79 @@ using Facet = RT::Facet;
 using Key = std::array<int, 3>;
 using Clock = std::chrono::steady_clock;
 
+// Frees a container's storage (`x = {}` would assign an empty initializer
+// list: cleared, its capacity kept).
+template <class T>
+void release(T& x) {
+  T().swap(x);
+}
+
+// What the refinement freed is scattered through the heap (hash nodes,
+// deque blocks, the queues' blocks): no hole fits an output array, which
+// would go on top of it. output() gives the free pages back to the system
+// before allocating each of them.
+void give_back_free_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
 // Where a vertex lives: -1 a far-away box point, 0 corner, 1 curve, 2 patch,
 // 3 volume.
+// 64 bytes: the Disk Condition's VertexTraits are kept per input element
+// (Mesher::traits_of), not per vertex.
 struct VertexRecord {
   Point3 p;
   double w = 0;
+  double order = 0;  // position along the element, for the output numbering
   int dim = -1;
   int element = -1;
-  double order = 0;  // position along the element, for the output numbering
   int ball = -1;     // index into Protection::balls(), for weighted points
-  VertexTraits traits;
   VH vh;
 };
 
-// One patch met by a facet's dual: size(t, sigma) and the realising point.
+// One patch met by a facet's dual: the input triangle met and the point x
+// realising size(t, sigma), which is Mesher::hit_size() (not kept: the
+// table of restricted facets is, after the cells, the largest structure).
 struct Hit {
   int patch;
   int tri;
-  double size;
   Point3 x;
 };
-// Nearly every restricted facet meets one patch: that hit lives inline.
-using Hits = boost::container::small_vector<Hit, 1>;
+// The hits of one facet, by patch. Nearly every restricted facet meets one
+// patch: that hit lives inline, two or more live on the heap. 40 bytes (a
+// small_vector<Hit, 1> takes 56): a node of the restricted facets' table
+// then takes 72 bytes, 80 with malloc's header (was 112).
+class Hits {
+ public:
+  Hits() = default;
+  Hits(Hits&& o) noexcept : one_(o.one_), many_(std::move(o.many_)) { o.one_.patch = -1; }
+  Hits& operator=(Hits&& o) noexcept {
+    one_ = o.one_;
+    many_ = std::move(o.many_);
+    o.one_.patch = -1;
+    return *this;
+  }
+  Hits(const Hits&) = delete;
+  Hits& operator=(const Hits&) = delete;
+
+  size_t size() const { return many_ ? many_->size() : one_.patch >= 0 ? 1 : 0; }
+  bool empty() const { return size() == 0; }
+  Hit* begin() { return many_ ? many_->data() : &one_; }
+  Hit* end() { return begin() + size(); }
+  const Hit* begin() const { return many_ ? many_->data() : &one_; }
+  const Hit* end() const { return begin() + size(); }
+  const Hit& operator[](size_t i) const { return begin()[i]; }
+  void push_back(const Hit& h) {  // h.patch >= 0
+    if (many_) many_->push_back(h);
+    else if (one_.patch < 0) one_ = h;
+    else many_ = std::make_unique<std::vector<Hit>>(std::vector<Hit>{one_, h});
+  }
+
+ private:
+  Hit one_{-1, -1, {0, 0, 0}};  // patch -1: no hit inline
+  std::unique_ptr<std::vector<Hit>> many_;
+};
 
 bool same_patches(const Hits& a, const Hits& b) {
   if (a.size() != b.size()) return false;
@@ -123,6 +228,30 @@ class Mesher {
     // Voronoi edges near the surface are about lambda long.
     domain_.build_grid(lambda_);
     apexes_ = find_apexes(psc, inc_);
+    // The Disk Condition's traits of the points on each element.
+    corner_traits_.resize(psc.corners.size());
+    for (size_t k = 0; k < psc.corners.size(); ++k) {
+      VertexTraits& t = corner_traits_[k];
+      t.on_d1 = true;
+      t.patches = inc_.corner_patches[k];
+      for (int s : t.patches)
+        for (int cv : inc_.patch_curves[s])
+          if (inc_.curve_corners[cv][0] == static_cast<int>(k) || inc_.curve_corners[cv][1] == static_cast<int>(k)) {
+            t.boundary_patches.push_back(s);
+            break;
+          }
+    }
+    curve_traits_.resize(psc.curves.size());
+    for (size_t c = 0; c < psc.curves.size(); ++c) {
+      VertexTraits& t = curve_traits_[c];
+      t.on_d1 = true;
+      t.patches = inc_.curve_patches[c];
+      for (int s : t.patches)
+        if (std::binary_search(inc_.patch_curves[s].begin(), inc_.patch_curves[s].end(), static_cast<int>(c)))
+          t.boundary_patches.push_back(s);
+    }
+    patch_traits_.resize(psc.patches.size());
+    for (size_t p = 0; p < psc.patches.size(); ++p) patch_traits_[p].patches = {static_cast<int>(p)};
   }
 
   MeshResult run();
@@ -158,6 +287,18 @@ class Mesher {
     return static_cast<int>(records_.size()) - 1;
   }
   bool is_far(VH v) const { return v->info().id < 0 || records_[v->info().id].dim < 0; }
+  // The Disk Condition's view of vertex q: its ball's element's (corner,
+  // curve or patch), else its patch's (a surface sample), else none (volume
+  // and far-away points).
+  const VertexTraits& traits_of(int q) const {
+    const VertexRecord& r = records_[q];
+    if (r.ball >= 0) {
+      const Ball& b = protection_->balls()[r.ball];
+      return b.dim == 0 ? corner_traits_[b.element] : b.dim == 1 ? curve_traits_[b.element] : patch_traits_[b.element];
+    }
+    if (r.dim == 2) return patch_traits_[r.element];
+    return no_traits_;
+  }
   Key key_of(const Facet& f) const {
     Key k;
     int n = 0;
@@ -172,7 +313,7 @@ class Mesher {
     return true;
   }
   P3 ortho(CH c) const {
-    CellLabel& l = c->info();
+    auto& l = c->info();
     if (!l.has_ortho) {
       std::array<VH, 4> v{c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
       std::sort(v.begin(), v.end(), [](VH a, VH b) { return a->info().id < b->info().id; });
@@ -197,6 +338,14 @@ class Mesher {
   Point3 mid_{0, 0, 0};         // the centre of the input's bounding box
   mutable long exact_orthocenters_ = 0;
   Hits restrict_facet(const Facet& f) const;
+  // size(t, sigma) of a hit of the facet with vertex ids k: the power
+  // distance from h.x to the facet's lowest-id vertex (restrict_facet()'s
+  // arithmetic, so the same double).
+  double hit_size(const Key& k, const Hit& h) const {
+    const VertexRecord& r = records_[k[0]];
+    const double s2 = CGAL::to_double(CGAL::squared_distance(to_cgal(h.x), to_cgal(r.p))) - r.w * r.w;
+    return std::sqrt(std::max(0.0, s2));
+  }
   using OldFacets = std::vector<std::pair<Key, Hits>>;
   void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
   void mark_dirty(int v) {
@@ -241,7 +390,13 @@ class Mesher {
 
   std::unique_ptr<Protection> protection_;
   RT rt_;
-  std::vector<VertexRecord> records_;
+  // A deque: it grows by blocks, never to twice its size with the old
+  // array still held, as a vector does.
+  using Records = std::deque<VertexRecord>;
+  Records records_;
+  std::vector<VertexTraits> corner_traits_, curve_traits_;
+  std::vector<VertexTraits> patch_traits_;  // per patch: {patches = {p}}
+  VertexTraits no_traits_;
   // Restricted facets by vertex ids, with a cell holding the facet (a locate
   // hint). Hashed: nothing iterates it in an order that reaches the output
   // (output() sorts what it collects).
@@ -249,21 +404,25 @@ class Mesher {
     Hits hits;
     CH cell;
   };
+  // noexcept: the table then keeps no hash code in its nodes.
   struct KeyHash {
-    size_t operator()(const Key& k) const {
+    size_t operator()(const Key& k) const noexcept {
       uint64_t h = 1469598103934665603ull;
       for (int x : k) h = (h ^ static_cast<uint32_t>(x)) * 1099511628211ull;
       return static_cast<size_t>(h ^ (h >> 29));
     }
   };
   std::unordered_map<Key, Entry, KeyHash> restricted_;
-  void erase_restricted(std::unordered_map<Key, Entry, KeyHash>::iterator it);
-  // Per vertex: the keys of the restricted facets through it (its umbrella).
-  std::vector<std::vector<Key>> umbrella_keys_;
+  void erase_restricted(std::unordered_map<Key, Entry, KeyHash>::iterator it) { restricted_.erase(it); }
+  mutable std::vector<CH> umbrella_cells_;  // scratch of umbrella()
   bool surface_changed_ = false;
+  // Scratch of the insertions, kept from one to the next: the conflict zone
+  // and the restricted facets it removes.
+  std::vector<Facet> conflict_boundary_, conflict_internal_;
+  std::vector<CH> conflict_cells_;
+  OldFacets old_;
   std::vector<CH> star_;
   mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
-  int stamp_ = 0;
   std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
   std::vector<char> in_dirty_;
@@ -355,18 +514,21 @@ Hits Mesher::restrict_facet(const Facet& f) const {
     domain_.tree().all_intersections(ray, std::back_inserter(ray_hits));
     collect(ray_hits);
   }
+  // Per patch, the hit of largest size (ties: the lowest triangle id).
+  boost::container::small_vector<std::pair<Hit, double>, 2> best;
   for (const auto& [x, tri] : points) {
     const int patch = domain_.tri_patch(tri);
     const double s2 = CGAL::to_double(CGAL::squared_distance(x, pp)) - w2;
     const double size = std::sqrt(std::max(0.0, s2));
-    auto it = std::find_if(hits.begin(), hits.end(), [&](const Hit& h) { return h.patch == patch; });
-    if (it == hits.end()) {
-      hits.push_back(Hit{patch, tri, size, from_cgal(x)});
-    } else if (size > it->size || (size == it->size && tri < it->tri)) {
-      *it = Hit{patch, tri, size, from_cgal(x)};
+    auto it = std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first.patch == patch; });
+    if (it == best.end()) {
+      best.push_back({Hit{patch, tri, from_cgal(x)}, size});
+    } else if (size > it->second || (size == it->second && tri < it->first.tri)) {
+      *it = {Hit{patch, tri, from_cgal(x)}, size};
     }
   }
-  std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.patch < b.patch; });
+  std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first.patch < b.first.patch; });
+  for (const auto& b : best) hits.push_back(b.first);
   return hits;
 }
 
@@ -394,11 +556,11 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
     if (old) surface_changed_ = true;
   }
   if (h.empty()) return;
-  for (const Hit& x : h)
-    if (x.size > size_bound(x.x)) size_queue_.push({x.size, k});
-  auto [it, fresh] = restricted_.try_emplace(k);
-  if (fresh)
-    for (int v : k) umbrella_keys_[v].push_back(k);
+  for (const Hit& x : h) {
+    const double size = hit_size(k, x);
+    if (size > size_bound(x.x)) size_queue_.push({size, k});
+  }
+  auto it = restricted_.try_emplace(k).first;
   it->second.hits = std::move(h);
   it->second.cell = f.first;
   f.first->info().maybe_restricted |= static_cast<unsigned char>(1u << f.second);
@@ -406,19 +568,11 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(f.first));
 }
 
-void Mesher::erase_restricted(std::unordered_map<Key, Entry, KeyHash>::iterator it) {
-  for (int v : it->first) {
-    auto& keys = umbrella_keys_[v];
-    auto at = std::find(keys.begin(), keys.end(), it->first);
-    if (at != keys.end()) *at = keys.back(), keys.pop_back();
-  }
-  restricted_.erase(it);
-}
-
 VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
                           const Facet& boundary, bool* surface_changed) {
   // Facets of the conflict cells vanish or change: take them out.
-  OldFacets old;
+  OldFacets& old = old_;
+  old.clear();
   for (CH c : cells)
     for (int i = 0; i < 4; ++i) {
       if (!((c->info().maybe_restricted >> i) & 1)) continue;
@@ -433,7 +587,6 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
     }
   const int id = add_record(rec);
   in_dirty_.push_back(false);
-  umbrella_keys_.emplace_back();
   VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first,
                             boundary.second);
   v->info().id = id;
@@ -442,13 +595,14 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
   rt_.incident_cells(v, std::back_inserter(star_));
   surface_changed_ = false;
   // Each facet once: a facet through v is shared by two star cells, done
-  // from the first visited.
-  ++stamp_;
+  // from the first visited. The visited mark is the TDS's own per-cell
+  // flag (clear between CGAL's operations; cleared again below).
   for (CH c : star_) {
-    c->info().stamp = stamp_;
+    c->tds_data().mark_processed();
     for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) == v || c->neighbor(i)->info().stamp != stamp_) store_facet(Facet(c, i), &old, nullptr);
+      if (c->vertex(i) == v || !c->neighbor(i)->tds_data().processed()) store_facet(Facet(c, i), &old, nullptr);
   }
+  for (CH c : star_) c->tds_data().clear();
   // Whatever is left in `old` was restricted and is gone.
   for (const auto& [k, h] : old)
     if (k[0] >= 0) {
@@ -466,8 +620,10 @@ VH Mesher::insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool*
   int li, lj;
   CH c = rt_.locate(wp, lt, li, lj, hint);
   if (lt == RT::VERTEX) return VH();
-  std::vector<Facet> bfacets;
-  std::vector<CH> cells;
+  std::vector<Facet>& bfacets = conflict_boundary_;
+  std::vector<CH>& cells = conflict_cells_;
+  bfacets.clear();
+  cells.clear();
   rt_.find_conflicts(wp, c, std::back_inserter(bfacets), std::back_inserter(cells));
   if (cells.empty() || bfacets.empty()) return VH();
   return insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
@@ -480,7 +636,6 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   dirty_ = {};
   starved_.clear();
   in_dirty_.clear();
-  umbrella_keys_.clear();
   size_queue_ = {};
   ++result_.stats.rebuilds;
   // Far-away box: every dual near the domain is a segment.
@@ -505,23 +660,6 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
     r.element = b.element;
     r.order = b.s;
     r.ball = static_cast<int>(i);
-    r.traits.on_d1 = b.dim < 2;
-    if (b.dim == 0) {
-      r.traits.patches = inc_.corner_patches[b.element];
-      for (int s : r.traits.patches)
-        for (int cv : inc_.patch_curves[s])
-          if (inc_.curve_corners[cv][0] == b.element || inc_.curve_corners[cv][1] == b.element) {
-            r.traits.boundary_patches.push_back(s);
-            break;
-          }
-    } else if (b.dim == 1) {
-      r.traits.patches = inc_.curve_patches[b.element];
-      for (int s : r.traits.patches)
-        if (std::binary_search(inc_.patch_curves[s].begin(), inc_.patch_curves[s].end(), b.element))
-          r.traits.boundary_patches.push_back(s);
-    } else {
-      r.traits.patches = {b.element};
-    }
     add_record(r);
   }
   const int weighted_end = static_cast<int>(records_.size());
@@ -555,7 +693,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
     hint = v;
   }
   // Renumber without the dropped points.
-  std::vector<VertexRecord> all;
+  Records all;
   all.swap(records_);
   for (auto& r : all)
     if (r.dim != -2 && r.vh != VH()) {
@@ -568,7 +706,6 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
     if (r.vh == VH()) r.dim = -1;
   in_dirty_.assign(records_.size(), false);
   ball_settled_.assign(balls.size(), -1);
-  umbrella_keys_.assign(records_.size(), {});
   for (auto it = rt_.finite_facets_begin(); it != rt_.finite_facets_end(); ++it)
     store_facet(*it, nullptr, nullptr);
   for (size_t i = 0; i < records_.size(); ++i) mark_dirty(static_cast<int>(i));
@@ -603,18 +740,46 @@ bool Mesher::near_protecting_ball(const Point3& x) const {
 
 std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
   std::vector<UmbrellaTriangle> umb;
-  // The restricted facets through v, in key order (a fixed order for the
-  // Disk Condition's verdict).
-  std::vector<Key> keys = umbrella_keys_[v];
-  std::sort(keys.begin(), keys.end());
-  for (const Key& k : keys) {
-    auto it = restricted_.find(k);
-    if (it == restricted_.end()) continue;
+  // The restricted facets through v, found round v in the triangulation
+  // (every restricted facet is flagged in both its cells), in key order (a
+  // fixed order for the Disk Condition's verdict). The cells round v are
+  // walked across the facets through v, marked visited with the TDS's own
+  // flag (cleared again at the end); a facet through v is met from both of
+  // its cells and taken from the one at the lower address.
+  const VH vh = records_[v].vh;
+  if (vh == VH()) return umb;
+  boost::container::small_vector<std::pair<Key, const Entry*>, 16> facets;
+  auto& cells = umbrella_cells_;
+  cells.clear();
+  cells.push_back(vh->cell());
+  vh->cell()->tds_data().mark_processed();
+  for (size_t at = 0; at < cells.size(); ++at) {
+    const CH c = cells[at];
+    const int iv = c->index(vh);
+    const unsigned bits = c->info().maybe_restricted;
+    for (int i = 0; i < 4; ++i) {
+      if (i == iv) continue;
+      const CH n = c->neighbor(i);
+      if (!n->tds_data().processed()) {
+        n->tds_data().mark_processed();
+        cells.push_back(n);
+      }
+      if (!((bits >> i) & 1) || !(&*c < &*n)) continue;
+      const Facet f(c, i);
+      if (!finite_facet(f)) continue;
+      const Key k = key_of(f);
+      auto it = restricted_.find(k);
+      if (it != restricted_.end()) facets.emplace_back(k, &it->second);
+    }
+  }
+  for (CH c : cells) c->tds_data().clear();
+  std::sort(facets.begin(), facets.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [k, entry] : facets) {
     std::array<int, 2> link;
     int n = 0;
     for (int u : k)
       if (u != v) link[n++] = u;
-    for (const Hit& h : it->second.hits) {
+    for (const Hit& h : entry->hits) {
       umb.push_back(UmbrellaTriangle{link, h.patch});
       if (hits) hits->push_back({k, &h});
     }
@@ -627,7 +792,8 @@ Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet,
   // vertex is at least size^2 (reached at the facet's vertices). A size of
   // (nearly) zero means x is on or inside protecting balls, which the
   // protection properties forbid: the balls there are too big, refine them.
-  if (h.size <= 1e-7 * diag_) {
+  const double size = hit_size(facet, h);
+  if (size <= 1e-7 * diag_) {
     int q = -1;
     for (int u : facet)
       if (records_[u].ball >= 0 && (q < 0 || records_[u].w > records_[q].w)) q = u;
@@ -635,7 +801,7 @@ Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet,
       const VertexRecord& r = records_[q];
       if (std::getenv("DELPSC_DEBUG"))
         std::fprintf(stderr, "ball refinement: point on ball %d (%d:%d r=%g), size %g\n", q, r.dim, r.element, r.w,
-                     h.size);
+                     size);
       ++result_.stats.ball_refinements;
       std::vector<VertexRecord> keep;
       for (const VertexRecord& k : records_)
@@ -654,7 +820,6 @@ Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet,
   rec.dim = 2;
   rec.element = h.patch;
   rec.order = static_cast<double>(records_.size());
-  rec.traits.patches = {h.patch};
   if (insert_point(h.x, rec, hint, nullptr) == VH()) return Outcome::Skipped;
   ++(disk ? result_.stats.inserted_disk : result_.stats.inserted_size);
   return Outcome::Inserted;
@@ -687,7 +852,7 @@ bool Mesher::repairs_cannot_help(int v) {
   if (settled < 0) {
     const double R = 2 * r.w;
     bool ok = r.dim != 1 || ball_topology_.curve_is_arc(r.element, r.p, R);
-    for (int s : r.traits.patches) ok = ok && ball_topology_.patch_is_disk(s, r.p, R);
+    for (int s : traits_of(v).patches) ok = ok && ball_topology_.patch_is_disk(s, r.p, R);
     settled = ok ? 1 : 0;
   }
   return settled == 0;
@@ -695,7 +860,7 @@ bool Mesher::repairs_cannot_help(int v) {
 
 bool Mesher::mesh2() {
   phase_ = "surface";
-  const auto traits = [this](int q) -> const VertexTraits& { return records_[q].traits; };
+  const auto traits = [this](int q) -> const VertexTraits& { return traits_of(q); };
   const auto adjacent = [this](int a, int b) {
     const int ba = records_[a].ball, bb = records_[b].ball;
     return ba >= 0 && bb >= 0 && protection_->adjacent(ba, bb);
@@ -713,9 +878,11 @@ bool Mesher::mesh2() {
       if (verdict == DiskVerdict::Holds) continue;
       const Hit* best = nullptr;
       Key best_key{};
-      for (const auto& [k, h] : hits)
-        if (!best || h->size > best->size || (h->size == best->size && k < best_key))
-          best = h, best_key = k;
+      double best_size = 0;
+      for (const auto& [k, h] : hits) {
+        const double size = hit_size(k, *h);
+        if (!best || size > best_size || (size == best_size && k < best_key)) best = h, best_key = k, best_size = size;
+      }
       const int ball = records_[v].ball;
       // best is the largest size(t, sigma) at v. Repairs at a weighted point
       // stop helping once they work inside its ball's scale and the ball's
@@ -725,9 +892,9 @@ bool Mesher::mesh2() {
       const char* why = "no candidate";
       bool stuck = false;
       if (best && ball >= 0) {
-        if (best->size < records_[v].w && repairs_cannot_help(v))
+        if (best_size < records_[v].w && repairs_cannot_help(v))
           stuck = true, why = "no progress: protection property 3(b) fails in B(p, 2r)";
-        else if (best->size < params_.ball_floor_rel * diag_)
+        else if (best_size < params_.ball_floor_rel * diag_)
           stuck = true, why = "no progress: sizes below the ball floor";
       }
       if (!best && verdict == DiskVerdict::Empty) {
@@ -766,7 +933,7 @@ bool Mesher::mesh2() {
       if (it == restricted_.end()) continue;
       const Hit* h = nullptr;
       for (const Hit& x : it->second.hits)
-        if (x.size == item.first) h = &x;
+        if (hit_size(item.second, x) == item.first) h = &x;
       if (!h) continue;
       const Hit copy = *h;
       const Outcome o = try_insert_surface_point(copy, item.second, restricted_[item.second].cell, false);
@@ -800,7 +967,7 @@ int Mesher::seed_empty_patches() {
   for (int u : starved) {
     if (records_[u].dim < 0 || records_[u].vh == VH()) continue;
     const auto umb = umbrella(u, nullptr);
-    for (int sigma : records_[u].traits.patches) {
+    for (int sigma : traits_of(u).patches) {
       if (std::any_of(umb.begin(), umb.end(), [sigma](const UmbrellaTriangle& t) { return t.patch == sigma; }))
         continue;
       Point3 best{0, 0, 0};
@@ -825,7 +992,6 @@ int Mesher::seed_empty_patches() {
       rec.dim = 2;
       rec.element = sigma;
       rec.order = static_cast<double>(records_.size());
-      rec.traits.patches = {sigma};
       if (insert_point(best, rec, hint, nullptr) != VH()) {
         ++inserted;
         ++result_.stats.inserted_disk;
@@ -853,7 +1019,6 @@ int Mesher::seed_empty_patches() {
     rec.dim = 2;
     rec.element = static_cast<int>(p);
     rec.order = static_cast<double>(records_.size());
-    rec.traits.patches = {static_cast<int>(p)};
     if (insert_point(rec.p, rec, hint, nullptr) != VH()) {
       ++inserted;
       ++result_.stats.inserted_disk;
@@ -897,7 +1062,9 @@ bool Mesher::mesh3(bool* surface_changed) {
     CH cell;
   };
   const auto lower = [](const Item& a, const Item& b) { return std::tie(a.ratio, a.ids) < std::tie(b.ratio, b.ids); };
-  std::priority_queue<Item, std::vector<Item>, decltype(lower)> queue(lower);
+  // On a deque: it grows by blocks, never to twice its size with the old
+  // array still held (the same heap operations, so the same order).
+  std::priority_queue<Item, std::deque<Item>, decltype(lower)> queue(lower);
   auto consider = [&](CH c) {
     if (rt_.is_infinite(c) || c->info().id < 0) return;
     std::array<int, 4> ids;
@@ -945,8 +1112,12 @@ bool Mesher::mesh3(bool* surface_changed) {
     int li, lj;
     CH at = rt_.locate(wp, lt, li, lj, c);
     if (lt == RT::VERTEX) { skip(); continue; }
-    std::vector<Facet> bfacets, ifacets;
-    std::vector<CH> cells;
+    std::vector<Facet>& bfacets = conflict_boundary_;
+    std::vector<Facet>& ifacets = conflict_internal_;
+    std::vector<CH>& cells = conflict_cells_;
+    bfacets.clear();
+    ifacets.clear();
+    cells.clear();
     rt_.find_conflicts(wp, at, std::back_inserter(bfacets), std::back_inserter(cells),
                        std::back_inserter(ifacets));
     if (cells.empty()) { skip(); continue; }
@@ -960,10 +1131,11 @@ bool Mesher::mesh3(bool* surface_changed) {
       }
     for (size_t i = 0; !encroach && i < bfacets.size(); ++i) {
       if (!((bfacets[i].first->info().maybe_restricted >> bfacets[i].second) & 1) || !finite_facet(bfacets[i])) continue;
-      auto it = restricted_.find(key_of(bfacets[i]));
+      const Key k = key_of(bfacets[i]);
+      auto it = restricted_.find(k);
       if (it == restricted_.end()) continue;
       for (const Hit& h : it->second.hits)
-        if (distance(h.x, x) < h.size) encroach = true;
+        if (distance(h.x, x) < hit_size(k, h)) encroach = true;
     }
     for (CH k : cells)
       if (rt_.is_infinite(k) || k->info().id != label) encroach = true;
@@ -984,8 +1156,26 @@ bool Mesher::mesh3(bool* surface_changed) {
 
 void Mesher::output() {
   StratifiedMesh& m = result_.mesh;
+  // The search structures and queues of the refinement are done with: their
+  // memory goes to the output (the large arrays below are reserved to their
+  // exact sizes, so none of them doubles while the triangulation lives).
+  domain_.release_search_structures();
+  release(dirty_);
+  release(in_dirty_);
+  release(ball_settled_);
+  release(starved_);
+  release(star_);
+  release(conflict_boundary_);
+  release(conflict_internal_);
+  release(conflict_cells_);
+  release(old_);
+  release(umbrella_cells_);
+  release(points_);
+  release(size_queue_);
+  release(ball_grid_);
   // Fixed numbering: by element dimension, element, position along it.
   std::vector<int> order;
+  order.reserve(records_.size());
   for (size_t i = 0; i < records_.size(); ++i)
     if (records_[i].dim >= 0) order.push_back(static_cast<int>(i));
   std::sort(order.begin(), order.end(), [&](int a, int b) {
@@ -993,6 +1183,9 @@ void Mesher::output() {
     return std::tie(p.dim, p.element, p.order, a) < std::tie(q.dim, q.element, q.order, b);
   });
   std::vector<int> index(records_.size(), -1);
+  m.points.reserve(order.size());
+  m.weights.reserve(order.size());
+  m.point_dimension.reserve(order.size());
   for (size_t i = 0; i < order.size(); ++i) {
     const VertexRecord& r = records_[order[i]];
     index[order[i]] = static_cast<int>(i);
@@ -1000,9 +1193,12 @@ void Mesher::output() {
     m.weights.push_back(r.w);
     m.point_dimension.push_back(std::min(r.dim, 3));
   }
+  release(order);
   std::vector<int> of_ball(protection_->balls().size(), -1);
   for (size_t i = 0; i < records_.size(); ++i)
     if (records_[i].ball >= 0 && records_[i].dim >= 0) of_ball[records_[i].ball] = index[i];
+  // From here on the triangulation's vertex ids go through `index` only.
+  release(records_);
   for (size_t k = 0; k < psc_.corners.size(); ++k)
     if (of_ball[k] >= 0) m.corners.push_back({of_ball[k], static_cast<int>(k)});
   const auto& seqs = protection_->curve_sequences();
@@ -1011,6 +1207,12 @@ void Mesher::output() {
       const int a = of_ball[seqs[c][i]], b = of_ball[seqs[c][i + 1]];
       if (a >= 0 && b >= 0 && a != b) m.edges.push_back({{a, b}, static_cast<int>(c)});
     }
+  release(of_ball);
+  give_back_free_memory();
+  size_t triangles = 0;
+  for (const auto& [k, entry] : restricted_)
+    if (index[k[0]] >= 0 && index[k[1]] >= 0 && index[k[2]] >= 0) triangles += entry.hits.size();
+  m.triangles.reserve(triangles);
   for (const auto& [k, entry] : restricted_) {
     const Hits& hits = entry.hits;
     std::array<int, 3> v{index[k[0]], index[k[1]], index[k[2]]};
@@ -1025,23 +1227,28 @@ void Mesher::output() {
       m.triangles.push_back({w, h.patch});
     }
   }
+  // The refinement's tables are done with: their memory goes to the tets.
+  release(restricted_);
+  give_back_free_memory();
   std::sort(m.triangles.begin(), m.triangles.end(), [](const auto& a, const auto& b) {
     return std::tie(a.patch, a.v) < std::tie(b.patch, b.v);
   });
-  // The refinement's tables are done with: their memory goes to the tets.
-  restricted_ = {};
-  umbrella_keys_ = {};
-  size_queue_ = {};
   if (!params_.surface_only) {
-    for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
-      if (c->info().id < 0) continue;
-      std::array<int, 4> v;
-      bool ok = true;
+    // The labelled cells whose vertices are all in the output.
+    auto tet_of = [&](CH c, std::array<int, 4>& v) {
+      if (c->info().id < 0) return false;
       for (int i = 0; i < 4; ++i) {
         v[i] = index[c->vertex(i)->info().id];
-        if (v[i] < 0) ok = false;
+        if (v[i] < 0) return false;
       }
-      if (!ok) continue;
+      return true;
+    };
+    size_t tets = 0;
+    std::array<int, 4> v;
+    for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) tets += tet_of(c, v);
+    m.tets.reserve(tets);
+    for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
+      if (!tet_of(c, v)) continue;
       const P3 p0 = to_cgal(m.points[v[0]]), p1 = to_cgal(m.points[v[1]]), p2 = to_cgal(m.points[v[2]]),
                p3 = to_cgal(m.points[v[3]]);
       if (CGAL::orientation(p0, p1, p2, p3) == CGAL::NEGATIVE) std::swap(v[2], v[3]);

@@ -29,6 +29,8 @@ class TriangleGrid {
   // that rounding in the cell index of a query point cannot lose it.
   void build(const std::vector<K::Triangle_3>& tris, double cell, long max_cells = 1L << 20) {
     boxes_.clear();
+    occupied_.clear();
+    rank_.clear();
     start_.clear();
     list_.clear();
     stamp_.assign(tris.size(), 0);
@@ -52,9 +54,8 @@ class TriangleGrid {
       h_ *= 1.25;
     }
     for (int d = 0; d < 3; ++d) o_[d] = lo[d] - 0.5 * h_;
-    // Two passes over the same (triangle, cell) pairs: count, then fill.
+    // The (cell, triangle) pairs, sorted: by cell, ascending triangle ids.
     const long cells = n_[0] * n_[1] * n_[2];
-    std::vector<uint32_t> count(cells + 1, 0);
     std::vector<std::pair<long, int>> pairs;
     for (size_t i = 0; i < tris.size(); ++i) {
       long a[3], b[3];
@@ -69,11 +70,25 @@ class TriangleGrid {
             if (small || CGAL::do_intersect(tris[i], cb)) pairs.push_back({index(x, y, z), static_cast<int>(i)});
           }
     }
-    for (const auto& [c, t] : pairs) ++count[c + 1];
-    for (long c = 0; c < cells; ++c) count[c + 1] += count[c];
-    start_ = count;
-    list_.resize(pairs.size());
-    for (const auto& [c, t] : pairs) list_[count[c]++] = t;  // ascending triangle ids per cell
+    std::sort(pairs.begin(), pairs.end());
+    // Most cells are empty (the surface is two-dimensional): a bit per cell
+    // and, per 64 cells, the number of non-empty cells before them; the
+    // non-empty ones alone get an offset into list_.
+    occupied_.assign((cells + 63) / 64, 0);
+    for (const auto& [c, t] : pairs) occupied_[c >> 6] |= uint64_t(1) << (c & 63);
+    rank_.resize(occupied_.size());
+    uint32_t before = 0;
+    for (size_t w = 0; w < occupied_.size(); ++w) {
+      rank_[w] = before;
+      before += popcount(occupied_[w]);
+    }
+    start_.reserve(before + 1);
+    list_.reserve(pairs.size());
+    for (size_t k = 0; k < pairs.size(); ++k) {
+      if (k == 0 || pairs[k].first != pairs[k - 1].first) start_.push_back(static_cast<uint32_t>(k));
+      list_.push_back(pairs[k].second);
+    }
+    start_.push_back(static_cast<uint32_t>(pairs.size()));
   }
 
   bool empty() const { return start_.empty(); }
@@ -89,21 +104,40 @@ class TriangleGrid {
     if ((b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1) > max_cells) return false;
     if (++round_ == 0) std::fill(stamp_.begin(), stamp_.end(), 0), round_ = 1;
     for (long x = a[0]; x <= b[0]; ++x)
-      for (long y = a[1]; y <= b[1]; ++y)
-        for (long z = a[2]; z <= b[2]; ++z) {
-          const long c = index(x, y, z);
-          for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-            const int t = list_[k];
-            if (stamp_[t] == round_) continue;
-            stamp_[t] = round_;
-            if (CGAL::do_overlap(boxes_[t], box)) out.push_back(t);
-          }
+      for (long y = a[1]; y <= b[1]; ++y) {
+        // A run of consecutive cells (along z), 64 at a time: the rank of
+        // its first non-empty cell, then one more for each next one.
+        const long c0 = index(x, y, a[2]), c1 = index(x, y, b[2]);
+        uint32_t r = 0;
+        bool ranked = false;
+        for (long w = c0 >> 6; w <= c1 >> 6; ++w) {
+          uint64_t bits = occupied_[w];
+          if (w == c0 >> 6) bits &= ~uint64_t(0) << (c0 & 63);
+          if (w == c1 >> 6 && (c1 & 63) != 63) bits &= (uint64_t(1) << ((c1 & 63) + 1)) - 1;
+          if (!bits) continue;
+          if (!ranked) r = rank_[w] + popcount(occupied_[w] & ((bits & (~bits + 1)) - 1)), ranked = true;
+          for (; bits; bits &= bits - 1, ++r)
+            for (uint32_t k = start_[r]; k < start_[r + 1]; ++k) {
+              const int t = list_[k];
+              if (stamp_[t] == round_) continue;
+              stamp_[t] = round_;
+              if (CGAL::do_overlap(boxes_[t], box)) out.push_back(t);
+            }
         }
+      }
     std::sort(out.begin(), out.end());
     return true;
   }
 
  private:
+  // Set bits of x (inline: the portable build has no popcnt instruction,
+  // and the compiler's builtin would call libgcc). Once per run of cells.
+  static uint32_t popcount(uint64_t x) {
+    x = x - ((x >> 1) & 0x5555555555555555ull);
+    x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+    return static_cast<uint32_t>((x * 0x0101010101010101ull) >> 56);
+  }
   long index(long x, long y, long z) const { return (x * n_[1] + y) * n_[2] + z; }
   // The cells a box meets, clamped to the grid.
   void range(const CGAL::Bbox_3& box, long a[3], long b[3]) const {
@@ -119,7 +153,10 @@ class TriangleGrid {
   double o_[3] = {0, 0, 0};
   long n_[3] = {1, 1, 1};
   std::vector<CGAL::Bbox_3> boxes_;
-  std::vector<uint32_t> start_;  // cell c lists list_[start_[c] .. start_[c + 1])
+  std::vector<uint64_t> occupied_;  // bit c: cell c lists a triangle
+  std::vector<uint32_t> rank_;      // per word of occupied_: the set bits before it
+  // The r-th non-empty cell lists list_[start_[r] .. start_[r + 1]).
+  std::vector<uint32_t> start_;
   std::vector<int> list_;
   mutable std::vector<uint32_t> stamp_;  // per triangle: last query that listed it
   mutable uint32_t round_ = 0;

@@ -2,6 +2,7 @@
 // tested exactly, give the same triangles as testing all of them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -62,6 +63,42 @@ TEST(TriangleGrid, FindsEveryTriangleASegmentMeets) {
   }
   EXPECT_GT(answered_count, 3000);
   EXPECT_GT(hits, 100) << "the queries should meet triangles often";
+}
+
+// A fine grid (about 80 cells a side) and long boxes: they span runs of
+// cells longer than one 64-cell word of the occupancy bits, starting and
+// ending anywhere in a word. Every triangle meeting the box is a candidate,
+// and every candidate's box overlaps it.
+TEST(TriangleGrid, LongRunsOfCellsAcrossOccupancyWords) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1), small(-0.02, 0.02);
+  std::vector<K::Triangle_3> tris;
+  for (int i = 0; i < 300; ++i) {
+    const K::Point_3 a(u(rng), u(rng), u(rng));
+    tris.emplace_back(a, a + K::Vector_3(small(rng), small(rng), small(rng)),
+                      a + K::Vector_3(small(rng), small(rng), small(rng)));
+  }
+  tris.emplace_back(K::Point_3(0, 0, 0), K::Point_3(1, 0.3, 1), K::Point_3(0.2, 1, 0.1));
+  TriangleGrid grid;
+  grid.build(tris, 0.01);
+  int met = 0;
+  for (int q = 0; q < 1500; ++q) {
+    // Mostly long along z, some wide in every direction.
+    const double x = u(rng), y = u(rng), z = u(rng);
+    const double wx = q % 3 == 0 ? 0.2 * u(rng) : 0.02 * u(rng), wy = q % 3 == 0 ? 0.2 * u(rng) : 0.02 * u(rng);
+    const CGAL::Bbox_3 box(x, y, z, x + wx, y + wy, z + 0.8 * u(rng));
+    std::vector<int> cand;
+    ASSERT_TRUE(grid.candidates(box, cand, 1L << 22));
+    for (size_t i = 1; i < cand.size(); ++i) ASSERT_LT(cand[i - 1], cand[i]);
+    for (int t : cand) ASSERT_TRUE(CGAL::do_overlap(tris[t].bbox(), box)) << "triangle " << t;
+    for (size_t t = 0; t < tris.size(); ++t)
+      if (CGAL::do_intersect(tris[t], box)) {
+        ++met;
+        ASSERT_TRUE(std::binary_search(cand.begin(), cand.end(), static_cast<int>(t)))
+            << "triangle " << t << " meets box " << box << " but is no candidate";
+      }
+  }
+  EXPECT_GT(met, 500);
 }
 
 TEST(TriangleGrid, CapsTheNumberOfCellsAndRefusesHugeBoxes) {
