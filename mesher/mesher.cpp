@@ -639,8 +639,7 @@ void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
   size_queue_ = {};
   ++result_.stats.rebuilds;
   // Far-away box: every dual near the domain is a segment.
-  const Point3 mid{0.5 * (box_.min[0] + box_.max[0]), 0.5 * (box_.min[1] + box_.max[1]),
-                   0.5 * (box_.min[2] + box_.max[2])};
+  const Point3& mid = mid_;
   const double half = 5 * std::max(diag_, 1e-300);
   for (int b = 0; b < 8; ++b) {
     VertexRecord r;
