@@ -275,11 +275,5 @@ std::vector<TriangleHit> InputGeometry::segment_triangle_hits(const Point3& a, c
   if (pa == pb) return {};
   return impl_->triangle_hits(K::Segment_3(pa, pb), pa, std::sqrt(CGAL::squared_distance(pa, pb)));
 }
-std::vector<TriangleHit> InputGeometry::ray_triangle_hits(const Point3& source, const Point3& direction) const {
-  const P3 s = cg(source);
-  const V3 d(direction[0], direction[1], direction[2]);
-  if (d == CGAL::NULL_VECTOR) return {};
-  return impl_->triangle_hits(K::Ray_3(s, d), s, 1.0);
-}
 
 }  // namespace delpsc

@@ -69,7 +69,6 @@ class InputGeometry {
   // query as given), sorted by t then (patch, triangle); degenerate input
   // triangles are never reported.
   std::vector<TriangleHit> segment_triangle_hits(const Point3& a, const Point3& b) const;
-  std::vector<TriangleHit> ray_triangle_hits(const Point3& source, const Point3& direction) const;
 
  private:
   struct Impl;
