@@ -28,7 +28,7 @@ int run_mesh(MeshArgs& args) {
   mesh_format_from_path(args.output);  // a bad extension fails before meshing
   const Psc psc = load_psc(args.input, args.import);
   MeshParameters params = args.params;
-  if (args.lambda > 0) params.lambda = args.lambda;
+  if (args.lambda > 0) params.criteria.lambda = args.lambda;
   bool progress_shown = false;
   if (!args.quiet)
     params.progress = [&progress_shown](const MeshProgress& p) {
@@ -73,18 +73,18 @@ void add_mesh_command(CLI::App& app, Action& action) {
   sub->add_option("-o,--output", args->output, "output mesh (.vtu with weights, or Medit .mesh)")->required();
   auto* lam = sub->add_option("--lambda", args->lambda, "size bound lambda, in the input's units")
                   ->check(CLI::PositiveNumber);
-  sub->add_option("--lambda-rel", args->params.lambda_rel, "size bound as a fraction of the bounding-box diagonal")
+  sub->add_option("--lambda-rel", args->params.criteria.lambda_rel, "size bound as a fraction of the bounding-box diagonal")
       ->capture_default_str()
       ->check(CLI::PositiveNumber)
       ->excludes(lam);
-  sub->add_option("--rho", args->params.rho, "radius-edge bound rho0 for tetrahedra (> 1)")
+  sub->add_option("--rho", args->params.criteria.rho, "radius-edge bound rho0 for tetrahedra (> 1)")
       ->capture_default_str()
       ->check(CLI::Range(1.0 + 1e-9, 1e9));
   sub->add_flag("--surface-only", args->params.surface_only, "stop after the surface (no tetrahedra)");
-  sub->add_option("--max-vertices", args->params.max_vertices, "vertex budget")
+  sub->add_option("--max-vertices", args->params.budgets.max_vertices, "vertex budget")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sub->add_option("--time-limit", args->params.time_limit_s, "time budget in seconds")
+  sub->add_option("--time-limit", args->params.budgets.time_limit_s, "time budget in seconds")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--angle", args->import.angle_deg, "feature angle when importing a surface (degrees)")

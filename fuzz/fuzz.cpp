@@ -121,17 +121,17 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
       StratifiedMesh first_mesh;
       for (int h = 0; h <= options.halvings; ++h) {
         MeshParameters params;
-        params.lambda_rel = options.lambda_rel / std::pow(2.0, h);
-        params.max_vertices = options.max_vertices;
-        params.time_limit_s = options.time_limit_s;
+        params.criteria.lambda_rel = options.lambda_rel / std::pow(2.0, h);
+        params.budgets.max_vertices = options.max_vertices;
+        params.budgets.time_limit_s = options.time_limit_s;
         const MeshResult result = mesh_psc(psc, params);
         out.mesh_vertices = static_cast<long>(result.mesh.points.size());
         if (result.status != MeshStatus::Ok) {
-          fail("terminates", "lambda_rel " + std::to_string(params.lambda_rel) + ": " + result.message);
+          fail("terminates", "lambda_rel " + std::to_string(params.criteria.lambda_rel) + ": " + result.message);
           break;
         }
         const bool finest = h == options.halvings;
-        const std::string at = "lambda_rel " + std::to_string(params.lambda_rel) + ": ";
+        const std::string at = "lambda_rel " + std::to_string(params.criteria.lambda_rel) + ": ";
         VerifyOptions vo;
         vo.checks = {"vertices", "manifold", "boundary", "topology", "tbp"};
         const VerifyReport report = verify_mesh(psc, result.mesh, vo);
@@ -152,7 +152,7 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
         if (h == 0 && options.check_determinism) {
           const MeshResult again = mesh_psc(psc, params);
           if (!same_mesh(result.mesh, again.mesh))
-            fail("deterministic", "two runs at lambda_rel " + std::to_string(params.lambda_rel) + " differ");
+            fail("deterministic", "two runs at lambda_rel " + std::to_string(params.criteria.lambda_rel) + " differ");
         }
         if (!t12.empty()) break;  // finer runs of a broken mesh add nothing
       }

@@ -1,7 +1,12 @@
-# DelPSC, the reference mesher. CGAL (Regular_triangulation_3, AABB trees) is
-# instantiated in mesher.cpp only: the one heavy translation unit.
+# DelPSC, the reference mesher. CGAL's Regular_triangulation_3 is shared by
+# the stages' files through the private header detail/triangulation.h.
 add_library(delpsc_mesher
   mesher.cpp
+  triangulation.cpp
+  restricted_surface.cpp
+  mesh2.cpp
+  mesh3.cpp
+  output.cpp
   protection.cpp
   polyline.cpp
   apex_sizing.cpp

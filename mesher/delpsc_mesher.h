@@ -20,25 +20,38 @@ struct MeshProgress {
   double seconds = 0;  // since the start of the run
 };
 
-// Parameters of DelPSC(D, lambda, rho0) and the run's budgets. Lengths are in
-// the input's units.
-struct MeshParameters {
+// The quality criteria of DelPSC(D, lambda, rho0). Lengths are in the
+// input's units.
+struct MeshCriteria {
   // Size bound lambda: triangles with size(t, sigma) > lambda are refined.
   // When lambda <= 0 it is lambda_rel times the input's bounding-box diagonal.
   double lambda = 0;
   double lambda_rel = 0.015;
   // Radius-edge bound rho0 (> 1) for tetrahedra (Mesh3Complex).
   double rho = 2.0;
-  // Stop after Mesh2Complex: no tetrahedra in the output.
-  bool surface_only = false;
-  // Protecting balls have radius at most ball_cap_factor * lambda.
-  double ball_cap_factor = 0.6;
-  // Ball refinement never shrinks a ball below ball_floor_rel * diagonal;
+};
+
+// How the protecting balls are sized (relative to lambda and the diagonal).
+struct ProtectionSizing {
+  // Protecting balls have radius at most cap_factor * lambda.
+  double cap_factor = 0.6;
+  // Ball refinement never shrinks a ball below floor_rel * diagonal;
   // needing to is reported as budget_exhausted.
-  double ball_floor_rel = 1e-5;
-  // Budgets: running out is status budget_exhausted, never a hang.
+  double floor_rel = 1e-5;
+};
+
+// Budgets: running out is status budget_exhausted, never a hang.
+struct MeshBudgets {
   long max_vertices = 2000000;
   double time_limit_s = 600;
+};
+
+struct MeshParameters {
+  MeshCriteria criteria;
+  ProtectionSizing protection;
+  MeshBudgets budgets;
+  // Stop after Mesh2Complex: no tetrahedra in the output.
+  bool surface_only = false;
   // Optional progress callback (called from the meshing thread).
   std::function<void(const MeshProgress&)> progress;
 };

@@ -1,8 +1,8 @@
 // The input domain as CGAL sees it: AABB trees over the PSC's triangles
 // (carrying patch ids) and curve segments (carrying curve ids), for the
 // protection's distance bounds, dual-segment/patch intersections and
-// point-in-volume tests. Internal header: included by mesher.cpp only, the
-// project's single CGAL-heavy translation unit.
+// point-in-volume tests. Private header of mesher/*.cpp (through
+// mesher/detail/triangulation.h).
 #pragma once
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 // other's centers) and property 2 in its stronger form (balls of non-adjacent
 // centers are disjoint, so no three balls share a point). Plain geometry; the
 // distance queries come through SizingOracle (implemented with CGAL's AABB
-// trees in mesher.cpp).
+// trees in mesher/domain.h).
 #pragma once
 
 #include <array>

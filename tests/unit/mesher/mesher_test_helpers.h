@@ -25,10 +25,10 @@ inline MeshResult run(const Psc& psc, double lambda_rel, bool surface_only) {
   const ValidationResult vr = validate(psc);
   EXPECT_TRUE(vr.ok()) << psc.name << ": " << (vr.violations.empty() ? "" : vr.violations[0].message);
   MeshParameters p;
-  p.lambda_rel = lambda_rel;
+  p.criteria.lambda_rel = lambda_rel;
   p.surface_only = surface_only;
-  p.max_vertices = 400000;
-  p.time_limit_s = 120;
+  p.budgets.max_vertices = 400000;
+  p.budgets.time_limit_s = 120;
   return mesh_psc(psc, p);
 }
 

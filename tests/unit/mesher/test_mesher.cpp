@@ -94,8 +94,8 @@ TEST(Mesher, Deterministic) {
 TEST(Mesher, VertexBudgetIsAStatus) {
   const Psc psc = unit_cube();
   MeshParameters p;
-  p.lambda_rel = 0.01;
-  p.max_vertices = 300;
+  p.criteria.lambda_rel = 0.01;
+  p.budgets.max_vertices = 300;
   const MeshResult r = mesh_psc(psc, p);
   EXPECT_EQ(r.status, MeshStatus::BudgetExhausted);
   EXPECT_NE(r.message.find("vertex budget"), std::string::npos) << r.message;
@@ -104,7 +104,7 @@ TEST(Mesher, VertexBudgetIsAStatus) {
 
 TEST(Mesher, RejectsBadParameters) {
   MeshParameters p;
-  p.rho = 0.5;
+  p.criteria.rho = 0.5;
   EXPECT_THROW(mesh_psc(unit_cube(), p), InputError);
 }
 

@@ -1,0 +1,194 @@
+// The DelPSC run on CGAL's Regular_triangulation_3: one class whose stages
+// live in their own files, in the seed's order:
+//   triangulation.cpp       the vertex records, rebuilds, insertions, orthocenters
+//   restricted_surface.cpp  restricted facets, their hits and the umbrellas
+//   mesh2.cpp               Mesh2Complex (Disk Condition, size, ball refinement)
+//   mesh3.cpp               Mesh3Complex (labels, orthocenters of skinny tets)
+//   output.cpp              the stratified mesh
+//   mesher.cpp              construction, budgets and the pipeline (run)
+// Private header of mesher/*.cpp.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "mesher/apex_sizing.h"
+#include "mesher/ball_topology.h"
+#include "mesher/delpsc_mesher.h"
+#include "mesher/detail/triangulation.h"
+#include "mesher/disk_condition.h"
+#include "mesher/domain.h"
+#include "mesher/protection.h"
+#include "psc/incidence.h"
+
+namespace delpsc::mesher {
+
+class Mesher {
+ public:
+  Mesher(const Psc& psc, const MeshParameters& params);
+  MeshResult run();
+
+ private:
+  // --- budgets and progress (mesher.cpp)
+  bool out_of_budget();
+  double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  void build_vertex_traits();
+
+  // --- the triangulation (triangulation.cpp)
+  void rebuild(const std::vector<VertexRecord>& keep);
+  void build_ball_grid();
+  int add_record(VertexRecord r) {
+    r.vh = VH();
+    records_.push_back(std::move(r));
+    return static_cast<int>(records_.size()) - 1;
+  }
+  // The record of a refinement point (unweighted) on element `element` of
+  // dimension dim, numbered after the points so far.
+  VertexRecord refinement_record(const Point3& x, int dim, int element) const;
+  bool is_far(VH v) const { return v->info().id < 0 || records_[v->info().id].dim < 0; }
+  // The Disk Condition's view of vertex q: its ball's element's (corner,
+  // curve or patch), else its patch's (a surface sample), else none (volume
+  // and far-away points).
+  const VertexTraits& traits_of(int q) const;
+  Key key_of(const Facet& f) const;
+  bool finite_facet(const Facet& f) const;
+  P3 ortho(CH c) const;  // cached in the cell
+  // The orthocenter of four weighted points given with their vertex ids,
+  // computed in id order: the same double whatever the order given.
+  using IdPoints = std::array<std::pair<int, const WP*>, 4>;
+  P3 ortho_of(IdPoints v) const;
+  // The orthocenter to within ortho_tolerance_ (certified by interval
+  // arithmetic), exact where the intervals are wider. CGAL's robust
+  // construction only promises a point inside the orthosphere: on a sliver
+  // (four nearly cocircular surface samples) that can be far from the true
+  // orthocenter, on the wrong side of the patch, and the restricted facets
+  // come out wrong.
+  P3 accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP& s) const;
+  // Inserts an unweighted point whose conflict zone is known.
+  VH insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
+                    const Facet& boundary, bool* surface_changed);
+  VH insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed);
+  bool near_protecting_ball(const Point3& x) const;
+
+  // --- the restricted surface (restricted_surface.cpp)
+  Hits restrict_facet(const Facet& f) const;
+  // The hits of the dual segment ab of a facet whose lowest-id vertex is
+  // `lowest`.
+  Hits segment_hits(P3 a, P3 b, const WP& lowest) const;
+  Hits ray_hits(CH c, int j, const WP& lowest) const;
+  Hits best_hits(const WP& lowest) const;
+  // size(t, sigma) of a hit of the facet with vertex ids k: the power
+  // distance from h.x to the facet's lowest-id vertex (restrict_facet()'s
+  // arithmetic, so the same double).
+  double hit_size(const Key& k, const Hit& h) const;
+  using OldFacets = std::vector<std::pair<Key, Hits>>;
+  void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
+  void mark_dirty(int v) {
+    if (v < 0 || records_[v].dim < 0) return;
+    if (!in_dirty_[v]) in_dirty_[v] = true, dirty_.push(v);
+  }
+  std::vector<UmbrellaTriangle> umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const;
+
+  // --- Mesh2Complex (mesh2.cpp)
+  enum class Outcome { Inserted, BallRefined, Skipped, Failed };
+  Outcome try_insert_surface_point(const Hit& h, const Key& facet, CH hint, bool disk);
+  // Ball refinement: shrinks the ball and rebuilds the triangulation with
+  // the surface samples kept. False when the ball reached its floor.
+  bool refine_ball(int ball);
+  bool mesh2();
+  void repair_disk(int v);
+  bool repairs_cannot_help(int v);
+  int seed_empty_patches();
+  int seed_starved_points();
+  bool insert_seed(const Point3& x, int patch, CH hint);
+
+  // --- Mesh3Complex (mesh3.cpp)
+  void label_cells();
+  bool mesh3(bool* surface_changed);
+
+  // --- output (output.cpp)
+  void output();
+  void release_refinement();
+  std::vector<int> output_points();
+  void output_triangles(const std::vector<int>& index);
+  void output_tets(const std::vector<int>& index);
+
+  const Psc& psc_;
+  const MeshParameters& params_;
+  Clock::time_point start_;  // before the incidences and AABB trees: their building counts
+  Incidences inc_;
+  Domain domain_;
+  BallTopology ball_topology_;
+  Box3 box_;
+  double diag_ = 1, lambda_ = 1;
+  std::vector<Apex> apexes_;  // cone apexes: the size bound shrinks towards them
+  double size_bound(const Point3& x) const {
+    return apexes_.empty() ? lambda_ : apex_size_bound(apexes_, x, lambda_);
+  }
+  std::string phase_ = "protection";
+  std::string budget_message_;
+  long ticks_ = 0;
+  double last_progress_ = 0;
+  double ortho_tolerance_ = 0;  // relative to diag_ + the distance from mid_
+  Point3 mid_{0, 0, 0};         // the centre of the input's bounding box
+  mutable long exact_orthocenters_ = 0;
+
+  std::unique_ptr<Protection> protection_;
+  RT rt_;
+  // A deque: it grows by blocks, never to twice its size with the old
+  // array still held, as a vector does.
+  using Records = std::deque<VertexRecord>;
+  Records records_;
+  std::vector<VertexTraits> corner_traits_, curve_traits_;
+  std::vector<VertexTraits> patch_traits_;  // per patch: {patches = {p}}
+  VertexTraits no_traits_;
+  // Restricted facets by vertex ids, with a cell holding the facet (a locate
+  // hint). Hashed: nothing iterates it in an order that reaches the output
+  // (output() sorts what it collects).
+  struct Entry {
+    Hits hits;
+    CH cell;
+  };
+  // noexcept: the table then keeps no hash code in its nodes.
+  struct KeyHash {
+    size_t operator()(const Key& k) const noexcept {
+      uint64_t h = 1469598103934665603ull;
+      for (int x : k) h = (h ^ static_cast<uint32_t>(x)) * 1099511628211ull;
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<Key, Entry, KeyHash> restricted_;
+  mutable std::vector<CH> umbrella_cells_;  // scratch of umbrella()
+  bool surface_changed_ = false;
+  // Scratch of the insertions, kept from one to the next: the conflict zone
+  // and the restricted facets it removes.
+  std::vector<Facet> conflict_boundary_, conflict_internal_;
+  std::vector<CH> conflict_cells_;
+  OldFacets old_;
+  std::vector<CH> star_;
+  mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
+  std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
+  std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
+  std::vector<char> in_dirty_;
+  // Max-size first; ties by key (deterministic).
+  using SizeItem = std::pair<double, Key>;
+  std::priority_queue<SizeItem> size_queue_;
+  // Per protecting ball (index into balls()), whether its neighbourhood
+  // passed repairs_cannot_help()'s test: -1 not asked yet, 0 no, 1 yes.
+  std::vector<signed char> ball_settled_;
+  double ball_grid_cell_ = 1;
+  struct CellHash {
+    size_t operator()(const std::array<long, 3>& c) const {
+      return static_cast<size_t>((c[0] * 73856093L) ^ (c[1] * 19349663L) ^ (c[2] * 83492791L));
+    }
+  };
+  // Looked up only (never iterated): hashed.
+  std::unordered_map<std::array<long, 3>, std::vector<int>, CellHash> ball_grid_;
+  MeshResult result_;
+};
+
+}  // namespace delpsc::mesher

@@ -1,0 +1,142 @@
+// Mesh3Complex (seed section 4): cells labelled by the volume of their
+// orthocenter, and the orthocenters of tetrahedra with radius-edge ratio
+// above rho0 inserted unless they encroach the restricted surface or lie
+// near a protecting ball.
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <queue>
+#include <set>
+
+#include "mesher/detail/mesher.h"
+
+namespace delpsc::mesher {
+
+void Mesher::label_cells() {
+  for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) c->info().id = -2;
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
+    if (c->info().id != -2) continue;
+    // The volume of this component, located from one orthocenter; labels
+    // change only across restricted facets.
+    const int label = domain_.volume_of(ortho(c));
+    std::vector<CH> stack{c};
+    c->info().id = label;
+    while (!stack.empty()) {
+      CH a = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        CH b = a->neighbor(i);
+        if (rt_.is_infinite(b) || b->info().id != -2) continue;
+        if (((a->info().maybe_restricted >> i) & 1) && restricted_.count(key_of(Facet(a, i)))) continue;
+        b->info().id = label;
+        stack.push_back(b);
+      }
+    }
+  }
+}
+
+namespace {
+
+// A tetrahedron waiting for its orthocenter. The cell handle saves a walk
+// round a vertex (is_cell) per item: the cell is still there when its slot
+// is in use with the same vertices (only points are added here, so a tet
+// once destroyed never returns).
+struct TetItem {
+  double ratio;
+  std::array<int, 4> ids;
+  CH cell;
+};
+struct LowerRatio {
+  bool operator()(const TetItem& a, const TetItem& b) const { return std::tie(a.ratio, a.ids) < std::tie(b.ratio, b.ids); }
+};
+
+}  // namespace
+
+bool Mesher::mesh3(bool* surface_changed) {
+  phase_ = "volume";
+  label_cells();
+  // On a deque: it grows by blocks, never to twice its size with the old
+  // array still held (the same heap operations, so the same order).
+  std::priority_queue<TetItem, std::deque<TetItem>, LowerRatio> queue;
+  auto consider = [&](CH c) {
+    if (rt_.is_infinite(c) || c->info().id < 0) return;
+    std::array<int, 4> ids;
+    double emin = 1e300;
+    for (int i = 0; i < 4; ++i) {
+      if (is_far(c->vertex(i))) return;
+      ids[i] = c->vertex(i)->info().id;
+      for (int j = i + 1; j < 4; ++j)
+        emin = std::min(emin, CGAL::to_double(CGAL::squared_distance(c->vertex(i)->point().point(),
+                                                                     c->vertex(j)->point().point())));
+    }
+    const double r2 = power_distance(ortho(c), c->vertex(0)->point());
+    const double ratio = std::sqrt(std::max(0.0, r2) / emin);
+    if (ratio <= params_.criteria.rho) return;
+    std::sort(ids.begin(), ids.end());
+    queue.push({ratio, ids, c});
+  };
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
+  std::set<std::array<int, 4>> rejected;
+  while (!queue.empty()) {
+    if (out_of_budget()) return false;
+    const TetItem item = queue.top();
+    queue.pop();
+    const auto& id = item.ids;
+    CH c = item.cell;
+    if (!rt_.tds().cells().is_used(c)) continue;
+    std::array<int, 4> now;
+    for (int i = 0; i < 4; ++i) now[i] = c->vertex(i)->info().id;
+    std::sort(now.begin(), now.end());
+    if (now != id) continue;
+    if (rejected.count(id)) continue;
+    const int label = c->info().id;
+    if (label < 0) continue;
+    const P3 o = ortho(c);
+    const Point3 x = from_cgal(o);
+    auto skip = [&] {
+      ++result_.stats.skipped_tet;
+      rejected.insert(id);
+    };
+    if (near_protecting_ball(x)) { skip(); continue; }
+    const WP wp(o, 0.0);
+    RT::Locate_type lt;
+    int li, lj;
+    CH at = rt_.locate(wp, lt, li, lj, c);
+    if (lt == RT::VERTEX) { skip(); continue; }
+    std::vector<Facet>& bfacets = conflict_boundary_;
+    std::vector<Facet>& ifacets = conflict_internal_;
+    std::vector<CH>& cells = conflict_cells_;
+    bfacets.clear();
+    ifacets.clear();
+    cells.clear();
+    rt_.find_conflicts(wp, at, std::back_inserter(bfacets), std::back_inserter(cells), std::back_inserter(ifacets));
+    if (cells.empty()) { skip(); continue; }
+    // Encroachment: a restricted triangle inside the cavity is destroyed;
+    // one on its boundary changes when o is in its surface Delaunay ball.
+    bool encroach = false;
+    for (const Facet& f : ifacets)
+      if (((f.first->info().maybe_restricted >> f.second) & 1) && finite_facet(f) && restricted_.count(key_of(f))) {
+        encroach = true;
+        break;
+      }
+    for (size_t i = 0; !encroach && i < bfacets.size(); ++i) {
+      if (!((bfacets[i].first->info().maybe_restricted >> bfacets[i].second) & 1) || !finite_facet(bfacets[i])) continue;
+      const Key k = key_of(bfacets[i]);
+      auto it = restricted_.find(k);
+      if (it == restricted_.end()) continue;
+      for (const Hit& h : it->second.hits)
+        if (distance(h.x, x) < hit_size(k, h)) encroach = true;
+    }
+    for (CH k : cells)
+      if (rt_.is_infinite(k) || k->info().id != label) encroach = true;
+    if (encroach) { skip(); continue; }
+    insert_in_zone(x, refinement_record(x, 3, label), cells, bfacets.front(), surface_changed);
+    ++result_.stats.inserted_tet;
+    // star_: v's cells, as insert_in_zone() found them.
+    for (CH s : star_) s->info().id = label;
+    for (CH s : star_) consider(s);
+  }
+  return true;
+}
+
+}  // namespace delpsc::mesher

@@ -1,0 +1,172 @@
+// The restricted surface: which patches a facet's dual meets (and the hit
+// realising size(t, sigma) on each), the table of restricted facets kept up
+// to date, and the umbrella of a vertex for the Disk Condition.
+#include <algorithm>
+#include <cmath>
+
+#include <boost/container/small_vector.hpp>
+
+#include "mesher/detail/mesher.h"
+
+namespace delpsc::mesher {
+
+double Mesher::hit_size(const Key& k, const Hit& h) const {
+  return std::sqrt(std::max(0.0, power_distance(to_cgal(h.x), records_[k[0]].weighted_point())));
+}
+
+Hits Mesher::restrict_facet(const Facet& f) const {
+  if (!finite_facet(f)) return Hits();
+  CH c = f.first;
+  const int i = f.second;
+  CH n = c->neighbor(i);
+  VH p = c->vertex((i + 1) & 3);
+  for (int j = 0; j < 4; ++j)  // the facet's lowest-id vertex: a fixed choice
+    if (j != i && c->vertex(j)->info().id < p->info().id) p = c->vertex(j);
+  if (rt_.is_infinite(c)) std::swap(c, n);
+  if (rt_.is_infinite(c)) return Hits();
+  if (!rt_.is_infinite(n)) return segment_hits(ortho(c), ortho(n), p->point());
+  return ray_hits(c, c->index(n), p->point());
+}
+
+// A hull facet (c, j): its dual is a ray from c's orthocenter leaving the
+// hull.
+Hits Mesher::ray_hits(CH c, int j, const WP& lowest) const {
+  std::array<VH, 3> fv{c->vertex((j + 1) & 3), c->vertex((j + 2) & 3), c->vertex((j + 3) & 3)};
+  std::sort(fv.begin(), fv.end(), [](VH x, VH y) { return x->info().id < y->info().id; });
+  const P3& a = fv[0]->point().point();
+  const P3& b = fv[1]->point().point();
+  const P3& d = fv[2]->point().point();
+  V3 normal = CGAL::cross_product(b - a, d - a);
+  if (normal * (c->vertex(j)->point().point() - a) > 0) normal = -normal;
+  const K::Ray_3 ray(ortho(c), normal);
+  points_.clear();
+  if (!domain_.tree().do_intersect(ray)) return Hits();
+  std::vector<Domain::TriTree::Intersection_and_primitive_id<K::Ray_3>::Type> hits;
+  domain_.tree().all_intersections(ray, std::back_inserter(hits));
+  for (const auto& h : hits) {
+    const int tri = domain_.tri_index(h.second);
+    if (const P3* x = boost::get<P3>(&h.first)) {
+      points_.emplace_back(*x, tri);
+    } else if (const K::Segment_3* s = boost::get<K::Segment_3>(&h.first)) {
+      points_.emplace_back(s->source(), tri);
+      points_.emplace_back(s->target(), tri);
+    }
+  }
+  return best_hits(lowest);
+}
+
+Hits Mesher::segment_hits(P3 a, P3 b, const WP& lowest) const {
+  if (b < a) std::swap(a, b);  // one direction whatever the cell order
+  const K::Segment_3 seg(a, b);
+  points_.clear();
+  if (seg.is_degenerate()) return Hits();
+  domain_.segment_hits(seg, points_);
+  return best_hits(lowest);
+}
+
+// Per patch, the hit in points_ of largest size (ties: the lowest triangle
+// id); sizes are power distances from `lowest`, the facet's lowest-id vertex.
+Hits Mesher::best_hits(const WP& lowest) const {
+  boost::container::small_vector<std::pair<Hit, double>, 2> best;
+  for (const auto& [x, tri] : points_) {
+    const int patch = domain_.tri_patch(tri);
+    const double size = std::sqrt(std::max(0.0, power_distance(x, lowest)));
+    auto it = std::find_if(best.begin(), best.end(), [&](const auto& b) { return b.first.patch == patch; });
+    if (it == best.end()) {
+      best.push_back({Hit{patch, tri, from_cgal(x)}, size});
+    } else if (size > it->second || (size == it->second && tri < it->first.tri)) {
+      *it = {Hit{patch, tri, from_cgal(x)}, size};
+    }
+  }
+  std::sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return a.first.patch < b.first.patch; });
+  Hits hits;
+  for (const auto& b : best) hits.push_back(b.first);
+  return hits;
+}
+
+// Recomputes one facet; compares with its old status (when known) to mark
+// the umbrellas that changed.
+void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done) {
+  if (!finite_facet(f)) return;
+  const Key k = key_of(f);
+  if (done) {
+    if (std::find(done->begin(), done->end(), k) != done->end()) return;
+    done->push_back(k);
+  }
+  Hits h = restrict_facet(f);
+  Hits before;
+  if (old) {
+    for (auto& o : *old)
+      if (o.first == k && !o.second.empty()) {
+        before = std::move(o.second);
+        o.first = Key{-1, -1, -1};  // consumed
+        break;
+      }
+  }
+  if (!old || !same_patches(h, before)) {
+    for (int v : k) mark_dirty(v);
+    if (old) surface_changed_ = true;
+  }
+  if (h.empty()) return;
+  for (const Hit& x : h) {
+    const double size = hit_size(k, x);
+    if (size > size_bound(x.x)) size_queue_.push({size, k});
+  }
+  auto it = restricted_.try_emplace(k).first;
+  it->second.hits = std::move(h);
+  it->second.cell = f.first;
+  f.first->info().maybe_restricted |= static_cast<unsigned char>(1u << f.second);
+  const CH n = f.first->neighbor(f.second);
+  n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(f.first));
+}
+
+std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
+  std::vector<UmbrellaTriangle> umb;
+  // The restricted facets through v, found round v in the triangulation
+  // (every restricted facet is flagged in both its cells), in key order (a
+  // fixed order for the Disk Condition's verdict). The cells round v are
+  // walked across the facets through v, marked visited with the TDS's own
+  // flag (cleared again at the end); a facet through v is met from both of
+  // its cells and taken from the one at the lower address.
+  const VH vh = records_[v].vh;
+  if (vh == VH()) return umb;
+  boost::container::small_vector<std::pair<Key, const Entry*>, 16> facets;
+  auto& cells = umbrella_cells_;
+  cells.clear();
+  cells.push_back(vh->cell());
+  vh->cell()->tds_data().mark_processed();
+  for (size_t at = 0; at < cells.size(); ++at) {
+    const CH c = cells[at];
+    const int iv = c->index(vh);
+    const unsigned bits = c->info().maybe_restricted;
+    for (int i = 0; i < 4; ++i) {
+      if (i == iv) continue;
+      const CH n = c->neighbor(i);
+      if (!n->tds_data().processed()) {
+        n->tds_data().mark_processed();
+        cells.push_back(n);
+      }
+      if (!((bits >> i) & 1) || !(&*c < &*n)) continue;
+      const Facet f(c, i);
+      if (!finite_facet(f)) continue;
+      const Key k = key_of(f);
+      auto it = restricted_.find(k);
+      if (it != restricted_.end()) facets.emplace_back(k, &it->second);
+    }
+  }
+  for (CH c : cells) c->tds_data().clear();
+  std::sort(facets.begin(), facets.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [k, entry] : facets) {
+    std::array<int, 2> link;
+    int n = 0;
+    for (int u : k)
+      if (u != v) link[n++] = u;
+    for (const Hit& h : entry->hits) {
+      umb.push_back(UmbrellaTriangle{link, h.patch});
+      if (hits) hits->push_back({k, &h});
+    }
+  }
+  return umb;
+}
+
+}  // namespace delpsc::mesher
