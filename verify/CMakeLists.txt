@@ -20,3 +20,4 @@ add_library(delpsc_verify
 target_include_directories(delpsc_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc_verify PUBLIC delpsc_psc PRIVATE CGAL::CGAL)
 delpsc_warnings(delpsc_verify)
+add_subdirectory(oracle)

@@ -25,3 +25,14 @@ foreach(i RANGE ${last})
             --cad-dir ${PROJECT_SOURCE_DIR}/data/cgal -o ${CMAKE_BINARY_DIR}/corpus-runs/${name})
   set_tests_properties(corpus.${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
 endforeach()
+
+# tbp against the independent oracle on each case's DelPSC mesh of at most
+# 5000 vertices (in process): the coarsest parameter set of every case, and
+# in the nightly build the finer ones too.
+delpsc_add_gtest(test_oracle_corpus LABELS oracle corpus SOURCES test_oracle_corpus.cpp
+  LIBS delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators delpsc_reports)
+if(DELPSC_NIGHTLY)
+  delpsc_add_gtest(test_oracle_corpus_finer LABELS oracle corpus nightly slow SOURCES test_oracle_corpus.cpp
+    LIBS delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators delpsc_reports)
+  target_compile_definitions(test_oracle_corpus_finer PRIVATE DELPSC_ORACLE_FINER)
+endif()

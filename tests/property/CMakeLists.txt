@@ -14,3 +14,7 @@ foreach(case_json ${kept})
   add_test(NAME regression.${name} COMMAND delpsc fuzz --replay ${case_json})
   set_tests_properties(regression.${name} PROPERTIES LABELS "property;regression" TIMEOUT 600)
 endforeach()
+
+# tbp's restricted Delaunay complex against the independent oracle (verify/oracle).
+delpsc_add_gtest(oracle_properties LABELS property oracle SOURCES test_oracle_property.cpp
+  LIBS delpsc_oracle delpsc_fuzz delpsc_verify delpsc_mesher delpsc_generators rapidcheck)
