@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fixtures.h"
+#include "verify/oracle/restricted_delaunay_oracle.h"
 #include "verify/verify.h"
 
 namespace delpsc {
@@ -21,7 +22,7 @@ testing::Case blob_case() {
       {1.0, 0.9, 0.8});
   const int n = testing::icosphere_vertices(2);
   std::vector<Point3> pts(c.psc.vertices.begin(), c.psc.vertices.begin() + n);
-  c.mesh = restricted_delaunay_complex(c.psc, pts, std::vector<double>(pts.size(), 0.0));
+  c.mesh = oracle_restricted_mesh(c.psc, pts, std::vector<double>(pts.size(), 0.0));
   return c;
 }
 
@@ -63,7 +64,7 @@ TEST(Tbp, VoronoiEdgeCrossingAPatchTwiceFails) {
   std::vector<Point3> top;
   for (int i = 0; i < testing::icosphere_vertices(2); ++i)
     if (c.psc.vertices[i][2] > 0.02) top.push_back(c.psc.vertices[i]);
-  c.mesh = restricted_delaunay_complex(c.psc, top, std::vector<double>(top.size(), 0.0));
+  c.mesh = oracle_restricted_mesh(c.psc, top, std::vector<double>(top.size(), 0.0));
   VerifyOptions o;
   o.checks = {"tbp"};
   const auto r = verify_mesh(c.psc, c.mesh, o);
@@ -93,11 +94,11 @@ TEST(Tbp, VoronoiEdgeMeetingTwoPatchesFailsP2) {
   in.volumes = {0, -1};  // its outward normal points into the shell
   psc.patches.push_back(in);
   const std::vector<Point3> pts(outer.vertices.begin(), outer.vertices.begin() + testing::icosphere_vertices(1));
-  const auto mesh = restricted_delaunay_complex(psc, pts, std::vector<double>(pts.size(), 0.0));
+  const auto mesh = oracle_restricted_mesh(psc, pts, std::vector<double>(pts.size(), 0.0));
 
   // Sampled densely on both, the shell passes every check (a volume with a cavity: b = 1, 0, 1).
   std::vector<Point3> both = psc.vertices;
-  const auto good = restricted_delaunay_complex(psc, both, std::vector<double>(both.size(), 0.0));
+  const auto good = oracle_restricted_mesh(psc, both, std::vector<double>(both.size(), 0.0));
   const auto all = verify_mesh(psc, good);
   for (const auto& chk : all.checks) EXPECT_NE(chk.status, CheckStatus::Fail) << chk.name << "\n" << describe(chk);
   for (const auto& row : all.find("topology")->details["elements"])
@@ -147,7 +148,7 @@ testing::Case helix_case(int step, double ratio) {
     pts.push_back(p);
     weights.push_back(ratio * std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
   }
-  c.mesh = restricted_delaunay_complex(psc, pts, weights);
+  c.mesh = oracle_restricted_mesh(psc, pts, weights);
   return c;
 }
 
@@ -165,7 +166,7 @@ TEST(Tbp, CellMeetingTheHelixTwiceFails) {
   // and a far point so the points span space.
   auto c = helix_case(4, 0.6);
   const std::vector<Point3> pts = {c.psc.vertices[0], c.psc.vertices[400], {0, 0, 0.6}, {0, 5, 0.3}};
-  c.mesh = restricted_delaunay_complex(c.psc, pts, {0, 0, 0, 0});
+  c.mesh = oracle_restricted_mesh(c.psc, pts, {0, 0, 0, 0});
   VerifyOptions o;
   o.checks = {"tbp"};
   const auto r = verify_mesh(c.psc, c.mesh, o);

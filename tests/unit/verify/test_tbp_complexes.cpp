@@ -9,6 +9,7 @@
 
 #include "fixtures.h"
 #include "psc/validate.h"
+#include "verify/oracle/restricted_delaunay_oracle.h"
 #include "verify/verify.h"
 
 namespace delpsc {
@@ -70,7 +71,7 @@ struct Sites {
 };
 
 CheckResult judge(const Psc& psc, const Sites& s) {
-  const auto mesh = restricted_delaunay_complex(psc, s.points, s.radii);
+  const auto mesh = oracle_restricted_mesh(psc, s.points, s.radii);
   VerifyOptions o;
   o.checks = {"tbp"};
   o.max_findings = 200;
