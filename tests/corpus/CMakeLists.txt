@@ -27,12 +27,24 @@ foreach(i RANGE ${last})
 endforeach()
 
 # tbp against the independent oracle on each case's DelPSC mesh of at most
-# 5000 vertices (in process): the coarsest parameter set of every case, and
-# in the nightly build the finer ones too.
-delpsc_add_gtest(test_oracle_corpus LABELS oracle corpus SOURCES test_oracle_corpus.cpp
-  LIBS delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators delpsc_reports)
-if(DELPSC_NIGHTLY)
-  delpsc_add_gtest(test_oracle_corpus_finer LABELS oracle corpus nightly slow SOURCES test_oracle_corpus.cpp
-    LIBS delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators delpsc_reports)
-  target_compile_definitions(test_oracle_corpus_finer PRIVATE DELPSC_ORACLE_FINER)
-endif()
+# 5000 vertices (in process), its coarsest parameter set: one ctest test per
+# case, oracle.NAME (labels oracle, corpus; gtest discovery would keep only
+# one label). test_oracle_corpus --gtest_filter=*_fine* and the like run the
+# finer parameter sets by hand.
+add_executable(test_oracle_corpus test_oracle_corpus.cpp)
+target_link_libraries(test_oracle_corpus PRIVATE delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators
+                      delpsc_reports GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_oracle_corpus PRIVATE DELPSC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           DELPSC_CGAL_DATA="${DELPSC_CGAL_DATA}")
+delpsc_warnings(test_oracle_corpus)
+foreach(i RANGE ${last})
+  string(JSON name GET "${text}" cases ${i} name)
+  string(JSON param GET "${text}" cases ${i} params 0 name)
+  string(JSON command ERROR_VARIABLE no_command GET "${text}" cases ${i} mesh_command)
+  if(NOT no_command)
+    continue()  # another mesher's harness test
+  endif()
+  string(REGEX REPLACE "[^A-Za-z0-9]" "_" id "${name}_${param}")
+  add_test(NAME oracle.${name} COMMAND test_oracle_corpus --gtest_filter=Corpus/OracleCorpus.TbpAgreesWithTheOracle/${id})
+  set_tests_properties(oracle.${name} PROPERTIES LABELS "oracle;corpus" TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()

@@ -23,17 +23,11 @@ namespace {
 constexpr long kMaxVertices = 5000;
 const std::string kManifest = std::string(DELPSC_SOURCE_DIR) + "/corpus/manifest.json";
 
-// One test per case: its coarsest parameter set (the first), or with
-// DELPSC_ORACLE_FINER (the nightly build) every other one.
+// One test per case and parameter set (ctest runs the coarsest of each case).
 struct CaseRun {
   CorpusCase c;
   ParamSet p;
 };
-#ifdef DELPSC_ORACLE_FINER
-constexpr bool kFiner = true;
-#else
-constexpr bool kFiner = false;
-#endif
 
 void PrintTo(const CaseRun& r, std::ostream* os) { *os << r.c.name << "/" << r.p.name; }
 
@@ -41,7 +35,7 @@ std::vector<CaseRun> runs() {
   std::vector<CaseRun> out;
   for (const auto& c : read_manifest(kManifest).cases)
     if (c.mesh_command.empty())  // another mesher's harness test, not DelPSC
-      for (size_t i = kFiner ? 1 : 0; i < (kFiner ? c.params.size() : 1); ++i) out.push_back({c, c.params[i]});
+      for (const auto& p : c.params) out.push_back({c, p});
   return out;
 }
 

@@ -16,5 +16,5 @@ foreach(case_json ${kept})
 endforeach()
 
 # tbp's restricted Delaunay complex against the independent oracle (verify/oracle).
-delpsc_add_gtest(oracle_properties LABELS property oracle SOURCES test_oracle_property.cpp
+delpsc_add_gtest(oracle_properties LABELS property SOURCES test_oracle_property.cpp
   LIBS delpsc_oracle delpsc_fuzz delpsc_verify delpsc_mesher delpsc_generators rapidcheck)
