@@ -59,11 +59,11 @@ TEST_P(OracleCorpus, TbpAgreesWithTheOracle) {
   const CaseRun& run = GetParam();
   const Psc psc = load_case(run.c);
   MeshParameters mp;
-  mp.lambda_rel = run.p.lambda_rel;
-  mp.rho = run.p.rho;
+  mp.criteria.lambda_rel = run.p.lambda_rel;
+  mp.criteria.rho = run.p.rho;
   mp.surface_only = run.p.surface_only;
-  mp.max_vertices = kMaxVertices;
-  mp.time_limit_s = 60;
+  mp.budgets.max_vertices = kMaxVertices;
+  mp.budgets.time_limit_s = 60;
   const MeshResult meshed = mesh_psc(psc, mp);
   const StratifiedMesh& mesh = meshed.mesh;
   if (meshed.status != MeshStatus::Ok || static_cast<long>(mesh.points.size()) > kMaxVertices)

@@ -27,16 +27,16 @@ RC_GTEST_PROP(OracleProperty, TbpComplexIsTheOraclesOnDelpscMeshes, ()) {
   RC_TAG(c.family);
   const Psc psc = generate_case(c);
   MeshParameters mp;
-  mp.lambda_rel = *rc::gen::element(0.25, 0.125);
-  mp.max_vertices = 5000;
-  mp.time_limit_s = 30;
+  mp.criteria.lambda_rel = *rc::gen::element(0.25, 0.125);
+  mp.budgets.max_vertices = 5000;
+  mp.budgets.time_limit_s = 30;
   const MeshResult meshed = mesh_psc(psc, mp);
   RC_PRE(meshed.status == MeshStatus::Ok);
   const auto& m = meshed.mesh;
   const OracleComparison cmp =
       compare_with_oracle(restricted_delaunay_oracle(psc, m.points, m.weights), restricted_delaunay_complex(psc, m.points, m.weights));
   if (cmp.agree()) return;
-  std::string message = generator_command(c) + " at lambda_rel " + std::to_string(mp.lambda_rel) + ": " +
+  std::string message = generator_command(c) + " at lambda_rel " + std::to_string(mp.criteria.lambda_rel) + ": " +
                         std::to_string(cmp.disagreements.size()) + " disagreements of tbp with the oracle";
   for (size_t i = 0; i < cmp.disagreements.size() && i < 10; ++i) message += "\n  " + cmp.disagreements[i].describe();
   RC_FAIL(message);
