@@ -1,6 +1,7 @@
 // `delpsc verify IN.psc.json MESH(.vtu|.mesh) [--checks LIST] [--json OUT.json]`:
 // the independent checkers (verify/verify.h). A table on stdout, the full
-// report as JSON; exit 0 when every requested check passes, 1 when one fails.
+// report as JSON; exit 0 when every requested check passes, 1 when one fails, 4 when
+// none fails but one is undecided.
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -45,7 +46,11 @@ int run_verify(VerifyArgs args) {
     write_text_atomically(args.json, j.dump(2) + "\n");
     std::cout << "wrote " << args.json << "\n";
   }
-  return report.passed() ? kExitOk : kExitCheckFailed;
+  switch (report.verdict()) {
+    case CheckStatus::Pass: return kExitOk;
+    case CheckStatus::Undecided: return kExitUndecided;
+    default: return kExitCheckFailed;
+  }
 }
 
 }  // namespace

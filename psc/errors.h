@@ -29,6 +29,7 @@ enum ExitCode : int {
   kExitCheckFailed = 1,  // a check failed, or a run did not converge
   kExitBadInput = 2,     // bad input or usage
   kExitInternal = 3,     // internal error (a bug: please report it)
+  kExitUndecided = 4,    // no check failed, but one could not decide (never a pass)
 };
 
 }  // namespace delpsc

@@ -1120,16 +1120,22 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
     if (pos != std::string::npos) name = name.substr(0, pos) + "_p2";
     r.figures.push_back({name, static_cast<double>(v)});
   }
-  if (walk_stalls > 0) r.notes.push_back(std::to_string(walk_stalls) + " input-edge walks stopped at their step budget");
+  if (walk_stalls > 0)
+    mark_undecided(r, std::to_string(walk_stalls) + " input-edge walks stopped at their step budget");
   if (walk_ties > 0)
-    r.notes.push_back(std::to_string(walk_ties) + " walk steps passed exactly through a Voronoi edge or vertex (ties "
-                      "broken by vertex order)");
+    mark_undecided(r, std::to_string(walk_ties) + " walk steps passed exactly through a Voronoi edge or vertex (ties "
+                          "broken by vertex order, a rule that is not part of the definition)");
+  if (boundary_crossings > 0)
+    mark_undecided(r, std::to_string(boundary_crossings) + " Voronoi edges cross an input triangle exactly on its "
+                          "boundary (an input edge or vertex)");
+  if (label_conflicts > 0)
+    mark_undecided(r, std::to_string(label_conflicts) + " Voronoi vertices were reached with two volume labels");
   const int undecided = undecided_22 + undecided_23 + undecided_32 + undecided_33;
   if (undecided > 0)
-    r.notes.push_back(std::to_string(undecided) + " (face, element) pairs left undecided (figures undecided_kK_jJ): a "
-                      "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
-                      "ends' volumes disagree with its crossings (a degenerate position: a Voronoi vertex on a patch, a "
-                      "Voronoi edge in a patch's plane or through an input edge)");
+    mark_undecided(r, std::to_string(undecided) + " (face, element) pairs left undecided (figures undecided_kK_jJ): a "
+                          "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
+                          "ends' volumes disagree with its crossings (a degenerate position: a Voronoi vertex on a patch, a "
+                          "Voronoi edge in a patch's plane or through an input edge)");
   r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (2,3) (3,1) (3,2) (3,3) and P2, on complexes built from exact "
                     "walks of every input edge through the power diagram and exact crossings of Voronoi edges with input "
                     "triangles; each Voronoi vertex's volume is walked in from the rays through those crossings");

@@ -33,6 +33,10 @@ struct VerifyContext {
 void add_finding(CheckResult& r, const VerifyContext& ctx, std::string kind, std::string element,
                  std::vector<int> simplex, std::string message);
 
+// Records that r could not decide something (reason names the pair, walk or
+// tie); a check without findings then ends Undecided, never Pass.
+void mark_undecided(CheckResult& r, std::string reason);
+
 // The checks, one per file (check_*.cpp).
 CheckResult check_vertices(const VerifyContext& ctx);
 CheckResult check_manifold(const VerifyContext& ctx);

@@ -10,6 +10,7 @@ namespace delpsc {
 nlohmann::json report_to_json(const VerifyReport& report) {
   nlohmann::json j;
   j["passed"] = report.passed();
+  j["status"] = check_status_name(report.verdict());
   j["labels_assigned_by_geometry"] = report.labels_assigned_by_geometry;
   j["notes"] = report.notes;
   j["setup_seconds"] = report.setup_seconds;
@@ -29,6 +30,7 @@ nlohmann::json report_to_json(const VerifyReport& report) {
       else cj["figures"][k] = nullptr;  // JSON has no NaN or infinity
     }
     cj["notes"] = c.notes;
+    cj["undecided_reasons"] = c.undecided_reasons;
     cj["details"] = c.details;
     j["checks"].push_back(cj);
   }
@@ -38,10 +40,10 @@ nlohmann::json report_to_json(const VerifyReport& report) {
 std::string report_to_table(const VerifyReport& report, int findings_per_check) {
   std::ostringstream s;
   for (const auto& n : report.notes) s << "note: " << n << "\n";
-  s << std::left << std::setw(10) << "check" << std::setw(7) << "status" << std::setw(10) << "findings" << std::setw(9)
+  s << std::left << std::setw(10) << "check" << std::setw(10) << "status" << std::setw(10) << "findings" << std::setw(9)
     << "seconds" << "figures\n";
   for (const auto& c : report.checks) {
-    s << std::left << std::setw(10) << c.name << std::setw(7) << check_status_name(c.status) << std::setw(10)
+    s << std::left << std::setw(10) << c.name << std::setw(10) << check_status_name(c.status) << std::setw(10)
       << c.total_findings << std::setw(9) << std::setprecision(3) << c.seconds;
     bool first = true;
     for (const auto& [k, v] : c.figures) {
@@ -52,6 +54,7 @@ std::string report_to_table(const VerifyReport& report, int findings_per_check) 
   }
   for (const auto& c : report.checks) {
     for (const auto& n : c.notes) s << "  " << c.name << " note: " << n << "\n";
+    for (const auto& n : c.undecided_reasons) s << "  " << c.name << " undecided: " << n << "\n";
     int shown = 0;
     for (const auto& f : c.findings) {
       if (shown++ >= findings_per_check) break;
@@ -60,7 +63,11 @@ std::string report_to_table(const VerifyReport& report, int findings_per_check) 
     if (c.total_findings > shown) s << "  " << c.name << ": ... " << (c.total_findings - shown) << " more\n";
   }
   s << "setup (geometry, incidences, labels): " << std::setprecision(3) << report.setup_seconds << " s\n";
-  s << (report.passed() ? "verify: all requested checks passed\n" : "verify: FAILED\n");
+  switch (report.verdict()) {
+    case CheckStatus::Pass: s << "verify: all requested checks passed\n"; break;
+    case CheckStatus::Undecided: s << "verify: UNDECIDED (no finding, but not every decision could be taken)\n"; break;
+    default: s << "verify: FAILED\n";
+  }
   return s.str();
 }
 

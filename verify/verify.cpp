@@ -17,6 +17,7 @@ const char* check_status_name(CheckStatus status) {
   switch (status) {
     case CheckStatus::Pass: return "pass";
     case CheckStatus::Fail: return "fail";
+    case CheckStatus::Undecided: return "undecided";
     default: return "n/a";
   }
 }
@@ -34,8 +35,13 @@ double CheckResult::figure(const std::string& name) const {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-bool VerifyReport::passed() const {
-  return std::none_of(checks.begin(), checks.end(), [](const CheckResult& c) { return c.status == CheckStatus::Fail; });
+CheckStatus VerifyReport::verdict() const {
+  const auto any = [this](CheckStatus s) {
+    return std::any_of(checks.begin(), checks.end(), [s](const CheckResult& c) { return c.status == s; });
+  };
+  if (any(CheckStatus::Fail)) return CheckStatus::Fail;
+  if (any(CheckStatus::Undecided)) return CheckStatus::Undecided;
+  return CheckStatus::Pass;
 }
 
 const CheckResult* VerifyReport::find(const std::string& name) const {
@@ -47,6 +53,11 @@ const CheckResult* VerifyReport::find(const std::string& name) const {
 const std::vector<std::string>& all_check_names() {
   static const std::vector<std::string> names{"vertices", "manifold", "boundary", "topology", "tbp", "quality"};
   return names;
+}
+
+void mark_undecided(CheckResult& r, std::string reason) {
+  if (r.status != CheckStatus::Fail) r.status = CheckStatus::Undecided;
+  r.undecided_reasons.push_back(std::move(reason));
 }
 
 void add_finding(CheckResult& r, const VerifyContext& ctx, std::string kind, std::string element,

@@ -14,8 +14,12 @@
 
 namespace delpsc {
 
-enum class CheckStatus { Pass, Fail, NotApplicable };
-const char* check_status_name(CheckStatus status);  // "pass", "fail", "n/a"
+// A check is a proof checker: Pass only when every decision it took was
+// decided. Fail when it found a violation (a finding), Undecided when it found
+// none but could not decide something (a reason), NotApplicable when it does
+// not apply to this mesh. Fail wins over Undecided.
+enum class CheckStatus { Pass, Fail, NotApplicable, Undecided };
+const char* check_status_name(CheckStatus status);  // "pass", "fail", "n/a", "undecided"
 
 // One offending element or simplex. `kind` is a stable id that tests and
 // scripts match on (e.g. "edge-in-three-triangles"); `element` the input
@@ -35,6 +39,8 @@ struct CheckResult {
   // Named figures in a fixed order (counts, extremes, distances).
   std::vector<std::pair<std::string, double>> figures;
   std::vector<std::string> notes;  // what was not applicable or approximated, and why
+  // What the check could not decide (every reason makes a finding-free check Undecided).
+  std::vector<std::string> undecided_reasons;
   nlohmann::json details = nlohmann::json::object();  // per-element tables, histograms
   double seconds = 0;  // wall time of this check
 
@@ -69,7 +75,10 @@ struct VerifyReport {
   bool labels_assigned_by_geometry = false;
   // Wall time of the preparation (input geometry, incidences, label assignment).
   double setup_seconds = 0;
-  bool passed() const;  // no requested check failed (n/a does not fail)
+  // Fail when a check failed, else Undecided when one is undecided, else Pass
+  // (n/a checks count as passed).
+  CheckStatus verdict() const;
+  bool passed() const { return verdict() == CheckStatus::Pass; }
   const CheckResult* find(const std::string& name) const;  // nullptr when not run
 };
 
