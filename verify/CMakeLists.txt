@@ -1,6 +1,6 @@
 # The independent checkers (issue 4). CGAL lives in input_geometry.cpp (AABB
-# trees) and check_tbp.cpp (the weighted Voronoi diagram): the only two
-# CGAL-heavy translation units. PHAT (header-only) only in homology.cpp.
+# trees) and tbp/power_diagram.cpp (the weighted Voronoi diagram): the only
+# two CGAL-heavy translation units. PHAT (header-only) only in homology.cpp.
 # Never links or includes mesher/.
 add_library(delpsc_verify
   verify.cpp
@@ -14,6 +14,14 @@ add_library(delpsc_verify
   check_boundary.cpp
   check_topology.cpp
   check_tbp.cpp
+  tbp/power_diagram.cpp
+  tbp/input_walks.cpp
+  tbp/crossings.cpp
+  tbp/judge.cpp
+  tbp/faces_edges.cpp
+  tbp/faces_curves.cpp
+  tbp/faces_cells.cpp
+  tbp/compare.cpp
   power_predicates.cpp
   check_quality.cpp
 )

@@ -192,7 +192,26 @@ std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const
   return {CGAL::to_double(Y[0] / d), CGAL::to_double(Y[1] / d), CGAL::to_double(Y[2] / d)};
 }
 
+// Component k of (b - a) x (c - a).
+template <typename N>
+N cross_component(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c, int k) {
+  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  return (N(b[i]) - N(a[i])) * (N(c[j]) - N(a[j])) - (N(b[j]) - N(a[j])) * (N(c[i]) - N(a[i]));
+}
+
 }  // namespace
+
+bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {
+  for (int k = 0; k < 3; ++k) {
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      const I v = cross_component<I>(a, b, c, k);
+      if (v.inf() > 0 || v.sup() < 0) return false;
+    }
+    if (CGAL::sign(cross_component<Q>(a, b, c, k)) != 0) return false;
+  }
+  return true;
+}
 
 std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s) {
   return power_center(p, q, r, &s, {0, 0, 0});

@@ -53,4 +53,7 @@ std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, 
 std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
                                          const std::array<double, 3>& m);
 
+// True when a, b, c are collinear (or coincide), exactly.
+bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c);
+
 }  // namespace delpsc
