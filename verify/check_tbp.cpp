@@ -25,21 +25,24 @@ void hidden_vertices(CheckResult& r, const VerifyContext& ctx, const PowerDiagra
                   "vertex " + std::to_string(v) + " has an empty Voronoi cell (hidden by the weights of others)");
 }
 
+// What the perturbation could not decide, or a walk could not finish; none
+// of these happens on a valid input (see verify/README.md).
 void undecided_reasons(CheckResult& r, const Walks& w, const Crossings& x, int undecided) {
   if (w.stalls > 0) mark_undecided(r, std::to_string(w.stalls) + " input-edge walks stopped at their step budget");
   if (w.ties > 0)
-    mark_undecided(r, std::to_string(w.ties) + " walk steps passed exactly through a Voronoi edge or vertex (ties "
-                          "broken by vertex order, a rule that is not part of the definition)");
+    mark_undecided(r, std::to_string(w.ties) + " walk steps met two bisectors that coincide (sites with parallel, "
+                          "equal bisectors), which the perturbation does not separate");
   if (x.boundary_crossings > 0)
-    mark_undecided(r, std::to_string(x.boundary_crossings) + " Voronoi edges cross an input triangle exactly on its "
-                          "boundary (an input edge or vertex)");
+    mark_undecided(r, std::to_string(x.boundary_crossings) + " Voronoi edge/input triangle tests stayed zero under the "
+                          "perturbation");
   if (x.label_conflicts > 0)
     mark_undecided(r, std::to_string(x.label_conflicts) + " Voronoi vertices were reached with two volume labels");
+  if (x.unlabelled > 0)
+    mark_undecided(r, std::to_string(x.unlabelled) + " Voronoi vertices were not reached from the rays");
   if (undecided > 0)
     mark_undecided(r, std::to_string(undecided) + " (face, element) pairs left undecided (figures undecided_kK_jJ): a "
                           "Voronoi facet's piece on an input triangle whose ends do not pair up, or a Voronoi edge whose "
-                          "ends' volumes disagree with its crossings (a degenerate position: a Voronoi vertex on a patch, a "
-                          "Voronoi edge in a patch's plane or through an input edge)");
+                          "ends' volumes disagree with its crossings");
 }
 
 }  // namespace
@@ -88,6 +91,7 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
                {"restricted_delaunay_mismatches", static_cast<double>(rdc_mismatches)},
                {"input_edge_walks", static_cast<double>(in.edge_count())},
                {"facet_triangle_segments", static_cast<double>(segs.size())},
+               {"perturbed_decisions", static_cast<double>(w.perturbed + x.perturbed)},
                {"walk_ties", static_cast<double>(w.ties)},
                {"boundary_crossings", static_cast<double>(x.boundary_crossings)},
                {"volume_label_conflicts", static_cast<double>(x.label_conflicts)},
@@ -104,7 +108,9 @@ CheckResult run_tbp(const VerifyContext& ctx, RestrictedSets* out) {
   undecided_reasons(r, w, x, j.undecided_22 + j.undecided_23 + j.undecided_32 + j.undecided_33);
   r.notes.push_back("decided: (1,2) (1,3) (2,1) (2,2) (2,3) (3,1) (3,2) (3,3) and P2, on complexes built from exact "
                     "walks of every input edge through the power diagram and exact crossings of Voronoi edges with input "
-                    "triangles; each Voronoi vertex's volume is walked in from the rays through those crossings");
+                    "triangles; each Voronoi vertex's volume is walked in from the rays through those crossings. Degenerate "
+                    "positions are decided for the input moved by (e, e^2, e^3), e -> 0+ (figure perturbed_decisions), "
+                    "where the pairs with k + j < 3 are empty");
   return r;
 }
 

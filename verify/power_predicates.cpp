@@ -1,13 +1,17 @@
-// Exact power-diagram predicates.
+// Exact power-diagram predicates, perturbed as power_predicates.h says.
 //
 // Walk steps. The power difference of sites u and c at x,
-//   D_u(x) = (|u|^2 - w_u) - (|c|^2 - w_c) - 2 x.(u - c),
+//   D_u(x) = (|u|^2 - w_u) - (|c|^2 - w_c) - g_u.x,   g_u = 2 (u - c),
 // is affine in x, so along a->b it is D_u(a) + t (D_u(b) - D_u(a)). While the
 // segment is in c's cell every D_u >= 0; it leaves through u's bisector where
 // D_u turns negative, at t_u = D_u(a) / (D_u(a) - D_u(b)) for the u with
-// D_u(b) < 0. The smallest t_u wins: t_u < t_v iff D_v(a) D_u(b) < D_u(a) D_v(b)
-// (both denominators are positive). Every sign is taken in interval
-// arithmetic and, when the interval holds 0, again in exact rationals.
+// D_u(b) < 0. The smallest t_u wins: t_u < t_v iff
+//   S = D_v(a) D_u(b) - D_u(a) D_v(b) < 0
+// (both denominators g.(b - a) are positive). Translating a and b by delta
+// subtracts g.delta from each D; the quadratic terms of S cancel, leaving
+//   S + [(g_u.(b - a)) g_v - (g_v.(b - a)) g_u] . delta.
+// Every sign is taken in interval arithmetic and, when the interval holds 0,
+// again in exact rationals, where a zero goes to the perturbation.
 #include "verify/power_predicates.h"
 
 #include <CGAL/Exact_rational.h>
@@ -22,53 +26,81 @@ namespace {
 
 using I = CGAL::Interval_nt<false>;
 using Q = CGAL::Exact_rational;
+template <typename N>
+using V3 = std::array<N, 3>;
+
+template <typename N>
+V3<N> sub(const V3<N>& u, const V3<N>& v) { return {u[0] - v[0], u[1] - v[1], u[2] - v[2]}; }
+template <typename N>
+N dot(const V3<N>& u, const V3<N>& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+template <typename N>
+V3<N> cross(const V3<N>& u, const V3<N>& v) {
+  return {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+}
+template <typename N>
+V3<N> scale(const V3<N>& u, const typename V3<N>::value_type& k) { return {u[0] * k, u[1] * k, u[2] * k}; }
+template <typename N>
+V3<N> centre(const PowerSite& s) { return {N(s.x), N(s.y), N(s.z)}; }
+template <typename N>
+V3<N> point(const std::array<double, 3>& x) { return {N(x[0]), N(x[1]), N(x[2])}; }
+template <typename N>
+N lift(const PowerSite& s) { const V3<N> v = centre<N>(s); return dot(v, v) - N(s.w); }
+
+// Sign of an interval, or 0 when it holds 0 (undecided).
+int interval_sign(const I& v) { return v.inf() > 0 ? 1 : v.sup() < 0 ? -1 : 0; }
+
+// Sign of f0 + g.delta for delta = (e, e^2, e^3), e -> 0+.
+int perturbed_sign(const Q& f0, const V3<Q>& g, PredicateStats* stats) {
+  if (const int s = CGAL::sign(f0)) return s;
+  for (int k = 0; k < 3; ++k)
+    if (const int s = CGAL::sign(g[k])) {
+      if (stats) ++stats->perturbed;
+      return s;
+    }
+  return 0;
+}
 
 template <typename N>
 N power_difference(const PowerSite& u, const PowerSite& c, const std::array<double, 3>& x) {
-  const N ux(u.x), uy(u.y), uz(u.z), cx(c.x), cy(c.y), cz(c.z);
-  const N lu = ux * ux + uy * uy + uz * uz - N(u.w);
-  const N lc = cx * cx + cy * cy + cz * cz - N(c.w);
-  return lu - lc - N(2) * (N(x[0]) * (ux - cx) + N(x[1]) * (uy - cy) + N(x[2]) * (uz - cz));
+  return lift<N>(u) - lift<N>(c) - N(2) * dot(point<N>(x), sub(centre<N>(u), centre<N>(c)));
 }
 
-// Sign of D_u(x), exactly.
-int sign_difference(const PowerSite& u, const PowerSite& c, const std::array<double, 3>& x) {
-  {
-    CGAL::Protect_FPU_rounding<true> guard;
-    const I d = power_difference<I>(u, c, x);
-    if (d.inf() > 0) return 1;
-    if (d.sup() < 0) return -1;
-  }
-  const Q d = power_difference<Q>(u, c, x);
-  return CGAL::sign(d);
-}
+template <typename N>
+V3<N> gradient_site(const PowerSite& u, const PowerSite& c) { return scale(sub(centre<N>(u), centre<N>(c)), N(2)); }
 
-// Sign of D_v(a) D_u(b) - D_u(a) D_v(b): negative when u's bisector comes first.
+// Sign of S (above), perturbed: negative when u's bisector comes first.
 int compare_exits(const PowerSite& u, const PowerSite& v, const PowerSite& c, const std::array<double, 3>& a,
-                  const std::array<double, 3>& b) {
+                  const std::array<double, 3>& b, PredicateStats* stats) {
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const I s = power_difference<I>(v, c, a) * power_difference<I>(u, c, b) -
                 power_difference<I>(u, c, a) * power_difference<I>(v, c, b);
-    if (s.inf() > 0) return 1;
-    if (s.sup() < 0) return -1;
+    if (const int k = interval_sign(s)) return k;
   }
   const Q s = power_difference<Q>(v, c, a) * power_difference<Q>(u, c, b) -
               power_difference<Q>(u, c, a) * power_difference<Q>(v, c, b);
-  return CGAL::sign(s);
+  const V3<Q> gu = gradient_site<Q>(u, c), gv = gradient_site<Q>(v, c), ab = sub(point<Q>(b), point<Q>(a));
+  const V3<Q> g = sub(scale(gv, dot(gu, ab)), scale(gu, dot(gv, ab)));
+  return perturbed_sign(s, g, stats);
 }
 
 // Voronoi edge against a triangle. The edge lies on the line of points y with
-//   2 y.(q - p) = l_q - l_p,  2 y.(r - p) = l_r - l_p   (l = |site|^2 - w),
-// which meets the plane n.y = n.a (n = (b - a) x (c - a)) at y = Y / d by
-// Cramer's rule (d = det of the three rows). y is in the triangle when
+//   m0.y = h0, m1.y = h1   (m0 = 2 (q - p), m1 = 2 (r - p), h = l_q - l_p, l_r - l_p,
+// l = |site|^2 - w), which meets the plane n.y = n.a (n = (b - a) x (c - a)) at
+// y = Y / d by Cramer's rule (d = m0.(m1 x n), Y = h0 (m1 x n) + h1 (n x m0)
+// + (n.a) c01, c01 = m0 x m1 the line's direction). y is in the triangle when
 // ((e1 - e0) x (y - e0)).n >= 0 for its three edges, and on the Voronoi edge
 // when D_s(y) = l_s - l_p - 2 y.(s - p) >= 0 for each apex s. Multiplying by d
-// keeps everything polynomial; the signs are taken with d's sign.
+// keeps everything polynomial; the signs are taken with d's sign. Translating
+// the triangle by delta leaves n and d alone, moves Y by (n.delta) c01 and
+// each corner by delta, so with m = n x (e1 - e0) the edge test gains
+// [(c01.m) n - d m].delta and the apex test -2 (c01.(s - p)) n.delta. A line
+// parallel to the plane (d = 0) misses the moved plane.
 struct CrossingSigns {
   int det = 0;
   int edge[3] = {0, 0, 0};
   int apex[2] = {1, 1};
+  bool perturbed = false;
   std::array<double, 3> x{};
 };
 
@@ -76,58 +108,79 @@ template <typename N>
 bool crossing_signs(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s0, const PowerSite* s1,
                     const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c,
                     CrossingSigns& out) {
+  constexpr bool exact = std::is_same<N, Q>::value;
   bool certain = true;
-  auto sgn = [&](const N& v) -> int {
-    if constexpr (std::is_same<N, I>::value) {
-      if (v.inf() > 0) return 1;
-      if (v.sup() < 0) return -1;
-      if (v.inf() == 0 && v.sup() == 0) return 0;
-      certain = false;
-      return 0;
+  // The sign of value + gradient().delta; intervals holding 0 defer to the exact pass.
+  auto sgn = [&](const N& v, const auto& gradient) -> int {
+    if constexpr (!exact) {
+      const int s = interval_sign(v);
+      certain = certain && s != 0;
+      return s;
     } else {
-      return CGAL::sign(v);
+      if (const int s = CGAL::sign(v)) return s;
+      out.perturbed = true;
+      return perturbed_sign(v, gradient(), nullptr);
     }
   };
-  using V = std::array<N, 3>;
-  auto vec = [](const PowerSite& s) -> V { return V{N(s.x), N(s.y), N(s.z)}; };
-  auto pt = [](const std::array<double, 3>& x) -> V { return V{N(x[0]), N(x[1]), N(x[2])}; };
-  auto sub = [](const V& u, const V& v) -> V { return V{u[0] - v[0], u[1] - v[1], u[2] - v[2]}; };
-  auto dot = [](const V& u, const V& v) -> N { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
-  auto cross = [](const V& u, const V& v) -> V {
-    return V{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  };
-  auto scale = [](const V& u, const N& k) -> V { return V{u[0] * k, u[1] * k, u[2] * k}; };
-  auto lift = [&](const PowerSite& s) -> N { const V v = vec(s); return dot(v, v) - N(s.w); };
-  const V P = vec(p), A = pt(a), B = pt(b), C = pt(c);
-  const N lp = lift(p);
-  const V m0 = scale(sub(vec(q), P), N(2)), m1 = scale(sub(vec(r), P), N(2));
-  const V n = cross(sub(B, A), sub(C, A));
-  const N h0 = lift(q) - lp, h1 = lift(r) - lp, h2 = dot(n, A);
-  // Rows m0, m1, n; Y = adj(M) h = h0 (m1 x n) + h1 (n x m0) + h2 (m0 x m1).
-  const V c01 = cross(m0, m1), c1n = cross(m1, n), cn0 = cross(n, m0);
+  const V3<N> P = centre<N>(p), A = point<N>(a), B = point<N>(b), C = point<N>(c);
+  const N lp = lift<N>(p);
+  const V3<N> m0 = scale(sub(centre<N>(q), P), N(2)), m1 = scale(sub(centre<N>(r), P), N(2));
+  const V3<N> n = cross(sub(B, A), sub(C, A));
+  const N h0 = lift<N>(q) - lp, h1 = lift<N>(r) - lp, h2 = dot(n, A);
+  const V3<N> c01 = cross(m0, m1), c1n = cross(m1, n), cn0 = cross(n, m0);
   const N d = dot(m0, c1n);
-  V Y;
+  V3<N> Y;
   for (int k = 0; k < 3; ++k) Y[k] = h0 * c1n[k] + h1 * cn0[k] + h2 * c01[k];
-  out.det = sgn(d);
-  if (!certain) return false;
-  if (out.det == 0) return true;
-  const V dA = scale(A, d), dB = scale(B, d), dC = scale(C, d);
-  const V* e[3][2] = {{&A, &B}, {&B, &C}, {&C, &A}};
-  const V* de[3] = {&dA, &dB, &dC};
+  if constexpr (exact) {
+    out.det = CGAL::sign(d);
+  } else {
+    out.det = interval_sign(d);
+    certain = out.det != 0;
+  }
+  if (!certain || out.det == 0) return certain;
+  const V3<N>* corner[3] = {&A, &B, &C};
   for (int k = 0; k < 3; ++k) {
-    const V& e0 = *e[k][0];
-    const V& e1 = *e[k][1];
-    out.edge[k] = sgn(dot(cross(sub(e1, e0), sub(Y, *de[k])), n)) * out.det;
+    const V3<N>& e0 = *corner[k];
+    const V3<N> side = sub(*corner[(k + 1) % 3], e0);
+    const auto gradient = [&] {
+      const V3<N> m = cross(n, side);
+      return sub(scale(n, dot(c01, m)), scale(m, d));
+    };
+    out.edge[k] = sgn(dot(cross(side, sub(Y, scale(e0, d))), n), gradient) * out.det;
   }
   const PowerSite* apices[2] = {&s0, s1};
   for (int k = 0; k < 2; ++k) {
     if (!apices[k]) continue;
-    const V S = vec(*apices[k]);
-    out.apex[k] = sgn(d * (lift(*apices[k]) - lp) - N(2) * dot(Y, sub(S, P))) * out.det;
+    const V3<N> SP = sub(centre<N>(*apices[k]), P);
+    const auto gradient = [&] { return scale(n, N(-2) * dot(c01, SP)); };
+    out.apex[k] = sgn(d * (lift<N>(*apices[k]) - lp) - N(2) * dot(Y, SP), gradient) * out.det;
   }
   if (!certain) return false;
   for (int k = 0; k < 3; ++k) out.x[k] = CGAL::to_double(Y[k]) / CGAL::to_double(d);
   return true;
+}
+
+// Position along the line of p, q, r of its crossing with triangle t's plane,
+// as a fraction num / den of (Y.c01) / d (above), with the perturbation's
+// gradient of num: Y.c01 gains (n.delta) |c01|^2.
+template <typename N>
+void plane_position(const PowerSite& p, const PowerSite& q, const PowerSite& r, const std::array<std::array<double, 3>, 3>& t,
+                    N& num, N& den, V3<N>& n, N& c01_squared) {
+  const V3<N> P = centre<N>(p), A = point<N>(t[0]);
+  const N lp = lift<N>(p);
+  const V3<N> m0 = scale(sub(centre<N>(q), P), N(2)), m1 = scale(sub(centre<N>(r), P), N(2));
+  n = cross(sub(point<N>(t[1]), A), sub(point<N>(t[2]), A));
+  const V3<N> c01 = cross(m0, m1);
+  den = dot(m0, cross(m1, n));
+  c01_squared = dot(c01, c01);
+  num = (lift<N>(q) - lp) * dot(cross(m1, n), c01) + (lift<N>(r) - lp) * dot(cross(n, m0), c01) + dot(n, A) * c01_squared;
+}
+
+// Sign of c01.(s0 - p): the edge runs from c0 against it.
+template <typename N>
+N apex_side(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s0) {
+  const V3<N> P = centre<N>(p);
+  return dot(cross(sub(centre<N>(q), P), sub(centre<N>(r), P)), sub(centre<N>(s0), P));
 }
 
 // Points of equal power to sites: solutions of three linear equations
@@ -201,25 +254,28 @@ N cross_component(const std::array<double, 3>& a, const std::array<double, 3>& b
 
 }  // namespace
 
-bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {
-  for (int k = 0; k < 3; ++k) {
-    {
-      CGAL::Protect_FPU_rounding<true> guard;
-      const I v = cross_component<I>(a, b, c, k);
-      if (v.inf() > 0 || v.sup() < 0) return false;
-    }
-    if (CGAL::sign(cross_component<Q>(a, b, c, k)) != 0) return false;
+int power_side(const PowerSite& u, const PowerSite& c, const std::array<double, 3>& x, PredicateStats* stats) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    if (const int k = interval_sign(power_difference<I>(u, c, x))) return k;
   }
-  return true;
+  return perturbed_sign(power_difference<Q>(u, c, x), scale(gradient_site<Q>(u, c), Q(-1)), stats);
 }
 
-std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s) {
-  return power_center(p, q, r, &s, {0, 0, 0});
-}
-
-std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
-                                         const std::array<double, 3>& m) {
-  return power_center(p, q, r, nullptr, m);
+int power_walk_step(const PowerSite& cur, const std::vector<PowerSite>& others, const std::array<double, 3>& a,
+                    const std::array<double, 3>& b, PredicateStats* stats) {
+  int best = -1;
+  for (size_t i = 0; i < others.size(); ++i) {
+    if (power_side(others[i], cur, b, stats) >= 0) continue;
+    if (best < 0) {
+      best = static_cast<int>(i);
+      continue;
+    }
+    const int s = compare_exits(others[i], others[best], cur, a, b, stats);
+    if (s < 0) best = static_cast<int>(i);
+    if (s == 0 && stats) ++stats->ties;
+  }
+  return best;
 }
 
 EdgeTriangleCrossing voronoi_edge_meets_triangle(const PowerSite& p, const PowerSite& q, const PowerSite& r,
@@ -236,7 +292,8 @@ EdgeTriangleCrossing voronoi_edge_meets_triangle(const PowerSite& p, const Power
     crossing_signs<Q>(p, q, r, s0, s1, a, b, c, cs);
   }
   EdgeTriangleCrossing out;
-  if (cs.det == 0) return out;  // the line is parallel to the plane (or lies in it): no single crossing
+  out.perturbed = cs.perturbed;
+  if (cs.det == 0) return out;  // parallel to the plane (or in it, and off the moved plane)
   int zero = 0;
   for (int k = 0; k < 3; ++k) {
     if (cs.edge[k] < 0) return out;
@@ -251,20 +308,48 @@ EdgeTriangleCrossing voronoi_edge_meets_triangle(const PowerSite& p, const Power
   return out;
 }
 
-int power_walk_step(const PowerSite& cur, const std::vector<PowerSite>& others, const std::array<double, 3>& a,
-                    const std::array<double, 3>& b, int* ties) {
-  int best = -1;
-  for (size_t i = 0; i < others.size(); ++i) {
-    if (sign_difference(others[i], cur, b) >= 0) continue;
-    if (best < 0) {
-      best = static_cast<int>(i);
-      continue;
-    }
-    const int s = compare_exits(others[i], others[best], cur, a, b);
-    if (s < 0) best = static_cast<int>(i);
-    if (s == 0 && ties) ++*ties;
+int compare_along_voronoi_edge(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s0,
+                               const std::array<std::array<double, 3>, 3>& t,
+                               const std::array<std::array<double, 3>, 3>& u, PredicateStats* stats) {
+  // sign(num_t / den_t - num_u / den_u) = sign(num_t den_u - num_u den_t) sign(den_t) sign(den_u);
+  // positions grow along c01, and the edge runs from c0 against c01.(s0 - p).
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    I nt, dt, nu, du, c2;
+    V3<I> n_t, n_u;
+    plane_position<I>(p, q, r, t, nt, dt, n_t, c2);
+    plane_position<I>(p, q, r, u, nu, du, n_u, c2);
+    const int s = interval_sign(nt * du - nu * dt), st = interval_sign(dt), su = interval_sign(du);
+    const int side = interval_sign(apex_side<I>(p, q, r, s0));
+    if (s && st && su && side) return -s * st * su * side;
   }
-  return best;
+  Q nt, dt, nu, du, c2;
+  V3<Q> n_t, n_u;
+  plane_position<Q>(p, q, r, t, nt, dt, n_t, c2);
+  plane_position<Q>(p, q, r, u, nu, du, n_u, c2);
+  const V3<Q> g = scale(sub(scale(n_t, du), scale(n_u, dt)), c2);
+  const int s = perturbed_sign(nt * du - nu * dt, g, stats);
+  return -s * CGAL::sign(dt) * CGAL::sign(du) * CGAL::sign(apex_side<Q>(p, q, r, s0));
+}
+
+std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite& s) {
+  return power_center(p, q, r, &s, {0, 0, 0});
+}
+
+std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
+                                         const std::array<double, 3>& m) {
+  return power_center(p, q, r, nullptr, m);
+}
+
+bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {
+  for (int k = 0; k < 3; ++k) {
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      if (interval_sign(cross_component<I>(a, b, c, k)) != 0) return false;
+    }
+    if (CGAL::sign(cross_component<Q>(a, b, c, k)) != 0) return false;
+  }
+  return true;
 }
 
 }  // namespace delpsc

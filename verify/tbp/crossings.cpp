@@ -56,40 +56,50 @@ std::vector<int> proposed_triangles(const VerifyContext& ctx, const PowerDiagram
 }
 
 // The exact crossings of one Voronoi edge: the proposed triangles and, where
-// one is not confirmed as a hit inside it (rounding may have moved the
-// crossing to a neighbour), every triangle sharing a vertex with it.
+// one is not confirmed as a hit inside it or was decided by the perturbation
+// (rounding may have moved the crossing to a neighbour, and at a degenerate
+// position the moved crossing may lie in one), every triangle sharing a
+// vertex with it. Sorted along the edge by the exact (perturbed) order.
 EdgeHits edge_hits(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, const VoronoiEdge& e,
-                   const Point3& domain_mid, int& boundary_crossings) {
+                   const Point3& domain_mid, Crossings& x) {
   const EdgeLine l = edge_line(d, e, domain_mid);
   const std::vector<int> cand = proposed_triangles(ctx, d, in, e, l);
+  const PowerSite &p = d.sites[e.key[0]], &q = d.sites[e.key[1]], &r = d.sites[e.key[2]], &s0 = d.sites[e.apex0];
   const PowerSite* s1 = e.apex1 < 0 ? nullptr : &d.sites[e.apex1];
+  const auto& V = ctx.psc.vertices;
+  auto corners = [&](int t) {
+    const auto& tv = in.tri_verts[t];
+    return std::array<std::array<double, 3>, 3>{V[tv[0]], V[tv[1]], V[tv[2]]};
+  };
   std::vector<std::pair<int, EdgeTriangleCrossing>> tested;
   auto test = [&](int t) {
-    const auto& tv = in.tri_verts[t];
-    const auto& V = ctx.psc.vertices;
-    tested.push_back({t, voronoi_edge_meets_triangle(d.sites[e.key[0]], d.sites[e.key[1]], d.sites[e.key[2]],
-                                                     d.sites[e.apex0], s1, V[tv[0]], V[tv[1]], V[tv[2]])});
-    return tested.back().second.kind;
+    const auto c = corners(t);
+    tested.push_back({t, voronoi_edge_meets_triangle(p, q, r, s0, s1, c[0], c[1], c[2])});
+    x.perturbed += tested.back().second.perturbed;
+    return tested.back().second;
   };
   std::vector<int> more;
-  for (int t : cand)
-    if (test(t) != EdgeTriangleCrossing::Hit)
+  for (int t : cand) {
+    const EdgeTriangleCrossing c = test(t);
+    if (c.kind != EdgeTriangleCrossing::Hit || c.perturbed)
       for (int v : in.tri_verts[t]) more.insert(more.end(), in.vertex_tris[v].begin(), in.vertex_tris[v].end());
+  }
   std::sort(more.begin(), more.end());
   more.erase(std::unique(more.begin(), more.end()), more.end());
   for (int t : more)
     if (!std::binary_search(cand.begin(), cand.end(), t)) test(t);
   EdgeHits out;
-  for (const auto& [t, x] : tested) {
-    if (x.kind == EdgeTriangleCrossing::Miss) continue;
-    if (x.kind == EdgeTriangleCrossing::Boundary) ++boundary_crossings;
-    out.hits.push_back({t, l.along(x.x)});
+  for (const auto& [t, c] : tested) {
+    if (c.kind == EdgeTriangleCrossing::Miss) continue;
+    if (c.kind == EdgeTriangleCrossing::Boundary) ++x.boundary_crossings;
+    out.hits.push_back({t, l.along(c.x)});
   }
+  PredicateStats stats;
   std::sort(out.hits.begin(), out.hits.end(), [&](const auto& a, const auto& b) {
-    const int pa = in.tri_patch[a.first], pb = in.tri_patch[b.first];
-    return a.second != b.second ? a.second < b.second : (pa != pb ? pa < pb : a.first < b.first);
+    const int s = a.first == b.first ? 0 : compare_along_voronoi_edge(p, q, r, s0, corners(a.first), corners(b.first), &stats);
+    return s != 0 ? s < 0 : a.first < b.first;  // 0: one plane, which the moved edge cannot meet twice
   });
-  out.merge = 1e-12 * ctx.geometry.diagonal();
+  x.perturbed += stats.perturbed;
   return out;
 }
 
@@ -102,7 +112,7 @@ Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, c
   x.next_cnode = cnode_base;
   x.edges.reserve(d.edges.size());
   for (const VoronoiEdge& e : d.edges) {
-    x.edges.push_back(edge_hits(ctx, d, in, e, mid, x.boundary_crossings));
+    x.edges.push_back(edge_hits(ctx, d, in, e, mid, x));
     x.edges.back().cnode_first = x.next_cnode;
     x.next_cnode += static_cast<int>(x.edges.back().hits.size());
   }
@@ -111,19 +121,10 @@ Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, c
 
 namespace {
 
-// The crossings of a Voronoi edge in order from c0, one per patch where several triangles meet.
+// The patches a Voronoi edge crosses, in order from c0.
 std::vector<int> patch_sequence(const InputComplex& in, const EdgeHits& eh) {
-  std::vector<std::pair<double, int>> x;  // (t, patch)
-  for (const auto& [t, tt] : eh.hits) x.push_back({tt, in.tri_patch[t]});
-  std::sort(x.begin(), x.end());
-  std::vector<std::pair<double, int>> kept;
-  for (const auto& h : x) {
-    bool dup = false;
-    for (auto it = kept.rbegin(); it != kept.rend() && h.first - it->first <= eh.merge; ++it) dup = dup || it->second == h.second;
-    if (!dup) kept.push_back(h);
-  }
   std::vector<int> out;
-  for (const auto& h : kept) out.push_back(h.second);
+  for (const auto& h : eh.hits) out.push_back(in.tri_patch[h.first]);
   return out;
 }
 
@@ -132,9 +133,11 @@ std::vector<int> patch_sequence(const InputComplex& in, const EdgeHits& eh) {
 // Every volume is bounded, so a ray's far end is outside all of them; along
 // a Voronoi edge the volume changes at each (exact) crossing of a patch from
 // one of its sides to the other. Rays label the cells they start from, and a
-// breadth-first walk over the Voronoi edges labels the rest. A cell reached
-// with two labels (a degenerate crossing) keeps the first, and the edge's
-// pieces are then undecided (its ends disagree with its crossings).
+// breadth-first walk over the Voronoi edges labels the rest (the finite
+// cells are connected through their facets, so it reaches all). A cell
+// reached with two labels (which the moved input excludes: it would take a
+// patch with inconsistent sides) keeps the first, and the edge's pieces are
+// then undecided.
 void label_voronoi_vertices(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, Crossings& x) {
   const int ncells = d.cell_count();
   x.cell_volume.assign(ncells, -1);
@@ -178,9 +181,7 @@ void label_voronoi_vertices(const VerifyContext& ctx, const PowerDiagram& d, con
       assign(other, label);
     }
   }
-  // Cells no walk reached (none when the diagram is connected): ray parity.
-  for (int c = 0; c < ncells; ++c)
-    if (d.finite(c) && !known[c]) x.cell_volume[c] = ctx.geometry.volume_containing(d.ortho[c]);
+  for (int c = 0; c < ncells; ++c) x.unlabelled += d.finite(c) && !known[c];
 }
 
 std::vector<Seg> facet_triangle_segments(const PowerDiagram& d, const InputComplex& in, const Walks& w,

@@ -505,10 +505,7 @@ FaceCounts judge_facets_and_cells(Judge& j, const PowerDiagram& d, const InputCo
                                   const Crossings& x, const std::vector<Seg>& segs, const Restricted& rs) {
   CellJudge cj(j, d, in, w, x, segs, rs);
   const auto& psc = j.ctx.psc;
-  for (size_t k = 0; k < psc.corners.size(); ++k) {
-    const int v = psc.corners[k];
-    cj.cell_met[w.vcell[v] >= 0 ? w.vcell[v] : d.located[v]].push_back({0, static_cast<int>(k)});
-  }
+  for (size_t k = 0; k < psc.corners.size(); ++k) cj.cell_met[w.corner_cells[k]].push_back({0, static_cast<int>(k)});
   for (int p = 0; p < static_cast<int>(d.sites.size()); ++p)
     if (d.present[p]) cj.judge_cell(p);
   judge_cells_p2(j, d, x, rs, cj.cell_met);

@@ -1,7 +1,8 @@
 // Stage 2 of tbp: the input as a complex (triangles, edges, vertices) and
-// every input edge walked through the power diagram with exact signs, which
-// gives exactly the cells each input vertex and edge lies in and the
-// crossings of input edges with Voronoi facets (b-nodes).
+// every input edge walked through the power diagram with exact, perturbed
+// signs (power_predicates.h), which gives exactly the cells each input vertex
+// and edge lies in and the crossings of input edges with Voronoi facets
+// (b-nodes).
 #include <algorithm>
 
 #include "verify/tbp/tbp.h"
@@ -81,13 +82,33 @@ InputComplex build_input_complex(const Psc& psc) {
   return in;
 }
 
+int locate(const PowerDiagram& d, const Point3& x, int start, PredicateStats* stats) {
+  // From CGAL's answer (a hint), to a neighbour closer in power while there
+  // is one: power strictly drops, and a vertex no neighbour beats holds x
+  // (its cell is cut out by its neighbours' bisectors).
+  int cur = start;
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (int k = d.adj_off[cur]; k < d.adj_off[cur + 1] && !moved; ++k)
+      if (power_side(d.sites[d.adj[k]], d.sites[cur], x, stats) < 0) {
+        cur = d.adj[k];
+        moved = true;
+      }
+  }
+  return cur;
+}
+
 Walks walk_input_edges(const Psc& psc, const PowerDiagram& d, const InputComplex& in) {
   Walks w;
+  PredicateStats stats;
   const int nedges = in.edge_count();
   const int npv = static_cast<int>(psc.vertices.size());
   w.vcell.assign(npv, -1);
   for (int e = 0; e < nedges; ++e)
-    for (int v : in.edges.keys[e]) w.vcell[v] = d.located[v];
+    for (int v : in.edges.keys[e])
+      if (w.vcell[v] < 0) w.vcell[v] = locate(d, psc.vertices[v], d.located[v], &stats);
+  for (int v : psc.corners)
+    w.corner_cells.push_back(w.vcell[v] >= 0 ? w.vcell[v] : locate(d, psc.vertices[v], d.located[v], &stats));
   w.off.assign(nedges + 1, 0);
   std::vector<PowerSite> sites;
   for (int e = 0; e < nedges; ++e) {
@@ -102,13 +123,15 @@ Walks walk_input_edges(const Psc& psc, const PowerDiagram& d, const InputComplex
       }
       sites.clear();
       for (int k = d.adj_off[cur]; k < d.adj_off[cur + 1]; ++k) sites.push_back(d.sites[d.adj[k]]);
-      const int next = power_walk_step(d.sites[cur], sites, a, b, &w.ties);
+      const int next = power_walk_step(d.sites[cur], sites, a, b, &stats);
       if (next < 0) break;
       cur = d.adj[d.adj_off[cur] + next];
       w.cells.push_back(cur);
     }
     w.off[e + 1] = static_cast<int>(w.cells.size());
   }
+  w.ties = stats.ties;
+  w.perturbed = stats.perturbed;
   w.bnode_first.assign(nedges + 1, npv);
   for (int e = 0; e < nedges; ++e) w.bnode_first[e + 1] = w.bnode_first[e] + (w.off[e + 1] - w.off[e] - 1);
   return w;

@@ -95,28 +95,34 @@ InputComplex build_input_complex(const Psc& psc);
 // vertex v is v; b-nodes follow, then c-nodes, then Voronoi vertices.
 struct Walks {
   std::vector<int> vcell;  // per input vertex used by an edge: the mesh vertex whose cell holds it; -1 unused
+  std::vector<int> corner_cells;  // the mesh vertex whose cell holds each corner
   std::vector<int> off, cells;
   std::vector<int> bnode_first;
-  int ties = 0, stalls = 0;
+  long ties = 0, perturbed = 0;  // residual ties; decisions the perturbation took
+  int stalls = 0;
   int cnode_base() const { return bnode_first.back(); }
   int last(int e) const { return off[e + 1] - off[e] - 1; }
 };
 Walks walk_input_edges(const Psc& psc, const PowerDiagram& d, const InputComplex& in);
+// The mesh vertex whose cell holds x (perturbed), walking from `start`.
+int locate(const PowerDiagram& d, const Point3& x, int start, PredicateStats* stats);
 
 // ---- 3. Crossings ---------------------------------------------------------
 
-// A Voronoi edge's crossings of input triangles, ordered from c0 to c1.
+// A Voronoi edge's crossings of input triangles (each a point inside one
+// triangle of the moved input), ordered exactly from c0 to c1.
 struct EdgeHits {
-  std::vector<std::pair<int, double>> hits;  // (global triangle, position along the edge)
+  std::vector<std::pair<int, double>> hits;  // (global triangle, rounded position along the edge)
   int cnode_first = 0;
-  double merge = 0;  // crossings of one patch closer than this are one (through a shared edge or vertex)
 };
 struct Crossings {
   std::vector<EdgeHits> edges;   // per Voronoi edge
   int next_cnode = 0;            // first id after the c-nodes: Voronoi vertex c is next_cnode + c
-  int boundary_crossings = 0;
+  int boundary_crossings = 0;    // residual zeros the perturbation left (none for proper triangles)
+  long perturbed = 0;            // decisions the perturbation took
   std::vector<int> cell_volume;  // per Delaunay cell: the volume of its Voronoi vertex, -1 outside
   int label_conflicts = 0;
+  int unlabelled = 0;            // finite cells no walk from the rays reached
   int vnode(int cell) const { return next_cnode + cell; }
 };
 Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, int cnode_base);
