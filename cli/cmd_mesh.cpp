@@ -20,6 +20,7 @@ struct MeshArgs {
   std::string input, output, report;
   double lambda = 0;
   bool quiet = false;
+  bool no_exude = false;
   MeshParameters params;
   ImportOptions import;
 };
@@ -29,6 +30,7 @@ int run_mesh(MeshArgs& args) {
   const Psc psc = load_psc(args.input, args.import);
   MeshParameters params = args.params;
   if (args.lambda > 0) params.criteria.lambda = args.lambda;
+  params.exude = !args.no_exude;
   bool progress_shown = false;
   if (!args.quiet)
     params.progress = [&progress_shown](const MeshProgress& p) {
@@ -81,6 +83,15 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(1.0 + 1e-9, 1e9));
   sub->add_flag("--surface-only", args->params.surface_only, "stop after the surface (no tetrahedra)");
+  sub->add_option("--sliver-bound", args->params.criteria.sliver_bound,
+                  "sliver exudation works on tetrahedra with a dihedral angle below this (degrees)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 70.0));
+  sub->add_flag("--no-exude", args->no_exude, "no sliver exudation");
+  sub->add_option("--exude-share", args->params.budgets.exude_time_share,
+                  "sliver exudation stops after this share of the time spent before it")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--max-vertices", args->params.budgets.max_vertices, "vertex budget")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

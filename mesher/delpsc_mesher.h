@@ -29,6 +29,9 @@ struct MeshCriteria {
   double lambda_rel = 0.015;
   // Radius-edge bound rho0 (> 1) for tetrahedra (Mesh3Complex).
   double rho = 2.0;
+  // Sliver exudation works on the tetrahedra whose smallest dihedral angle
+  // is below this (degrees), the worst first.
+  double sliver_bound = 15;
 };
 
 // How the protecting balls are sized (relative to lambda and the diagonal).
@@ -44,6 +47,10 @@ struct ProtectionSizing {
 struct MeshBudgets {
   long max_vertices = 2000000;
   double time_limit_s = 600;
+  // Sliver exudation stops after this share of the time spent before it (a
+  // safety net: its work is bounded anyway, and stopping on time makes the
+  // output depend on the machine's speed; the report says when it happened).
+  double exude_time_share = 2.0;
 };
 
 struct MeshParameters {
@@ -52,6 +59,8 @@ struct MeshParameters {
   MeshBudgets budgets;
   // Stop after Mesh2Complex: no tetrahedra in the output.
   bool surface_only = false;
+  // Sliver exudation (weight pumping that keeps the restricted facets).
+  bool exude = true;
   // Optional progress callback (called from the meshing thread).
   std::function<void(const MeshProgress&)> progress;
 };
@@ -69,9 +78,15 @@ struct MeshStats {
   long skipped_tet = 0;        // orthocenters skipped (encroachment, near a ball)
   long dropped_points = 0;     // refinement points removed by ball refinement
   long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
+  long exude_slivers = 0;      // tets below the sliver bound when exudation began
+  long exude_remaining = 0;    // and when it ended
+  long exude_pumps = 0;        // weights pumped (moves made)
+  long exude_rejected = 0;     // best moves refused: a restricted facet would change
+  long exude_surface_changes = 0;  // moves that changed a restricted facet after all (a bug if not 0)
+  long exude_timed_out = 0;    // 1: stopped by its time share (output then machine-dependent)
   // seconds_setup: incidences and the AABB trees of the input.
   double seconds_setup = 0, seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
-         seconds_output = 0;
+         seconds_exude = 0, seconds_output = 0;
 };
 
 struct MeshResult {

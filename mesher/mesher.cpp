@@ -113,6 +113,10 @@ MeshResult Mesher::run() {
       if (ok) label_cells();
     }
   }
+  if (ok && !params_.surface_only && params_.exude) {
+    exude_slivers();
+    lap();
+  }
   phase_ = "output";
   if (!params_.surface_only && !ok) label_cells();
   output();

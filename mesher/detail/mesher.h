@@ -4,6 +4,7 @@
 //   restricted_surface.cpp  restricted facets, their hits and the umbrellas
 //   mesh2.cpp               Mesh2Complex (Disk Condition, size, ball refinement)
 //   mesh3.cpp               Mesh3Complex (labels, orthocenters of skinny tets)
+//   sliver_exudation.cpp    weight pumping that keeps the restricted facets
 //   output.cpp              the stratified mesh
 //   mesher.cpp              construction, budgets and the pipeline (run)
 // Private header of mesher/*.cpp.
@@ -110,6 +111,32 @@ class Mesher {
   void label_cells();
   bool mesh3(bool* surface_changed);
 
+  // --- sliver exudation (sliver_exudation.cpp)
+  struct PumpZone {
+    std::vector<CH> cells;        // in conflict with the pumped point: v's star and more
+    std::vector<Facet> boundary;  // the zone's boundary facets, seen from inside
+    std::vector<VH> kept;         // the boundary's vertices (sorted handles)
+    double old_quality = 180;     // smallest dihedral angle of its labelled cells
+  };
+  struct PumpMove {
+    int v = -1;
+    double radius = 0;
+    double quality = 0;  // smallest dihedral angle of the labelled new cells
+  };
+  using FacetPatches = std::vector<std::pair<Key, std::vector<int>>>;
+  void exude_slivers();
+  double cell_dihedral(CH c) const;
+  bool pumpable(int v) const;
+  double pumping_radius_bound(int v);
+  double clearance_from_balls(const Point3& x) const;
+  double pumped_quality(int v, const WP& wp, PumpZone& zone);
+  void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
+  bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
+  std::vector<double> pump_radii(int v, double r0, double rmax);
+  bool best_pump(int v, PumpMove& move);
+  void pump(int v, double radius, const PumpZone& zone);
+  void label_star();  // star_
+
   // --- output (output.cpp)
   void output();
   void release_refinement();
@@ -170,6 +197,7 @@ class Mesher {
   std::vector<CH> conflict_cells_;
   OldFacets old_;
   std::vector<CH> star_;
+  PumpZone zone_;  // scratch of the exudation
   mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
   std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first

@@ -20,3 +20,6 @@ delpsc_add_gtest(test_apex_sizing LABELS unit
 delpsc_add_gtest(test_disk_progress LABELS unit
   SOURCES test_disk_progress.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_generators)
+delpsc_add_gtest(test_sliver_exudation LABELS unit
+  SOURCES test_sliver_exudation.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_verify)

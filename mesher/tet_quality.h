@@ -1,0 +1,48 @@
+// Shape measures of a tetrahedron for the mesher's own decisions (sliver
+// exudation): plain doubles, no CGAL. verify/check_quality.cpp measures the
+// written mesh independently.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "psc/psc.h"
+
+namespace delpsc::mesher {
+
+// The smallest of the six dihedral angles of tetrahedron abcd, in degrees
+// (0 for a flat one). At the edge shared by the faces opposite i and j it is
+// pi minus the angle between their outward normals.
+inline double min_dihedral_deg(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  using V = std::array<double, 3>;
+  auto sub = [](const Point3& p, const Point3& q) { return V{p[0] - q[0], p[1] - q[1], p[2] - q[2]}; };
+  auto cross = [](const V& u, const V& v) {
+    return V{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  };
+  auto dot = [](const V& u, const V& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const std::array<const Point3*, 4> p{&a, &b, &c, &d};
+  // Normals of the faces opposite each vertex, all pointing away from it.
+  std::array<V, 4> n;
+  std::array<double, 4> len;
+  for (int i = 0; i < 4; ++i) {
+    const Point3& x = *p[(i + 1) & 3];
+    const Point3& y = *p[(i + 2) & 3];
+    const Point3& z = *p[(i + 3) & 3];
+    V m = cross(sub(y, x), sub(z, x));
+    const double side = dot(m, sub(*p[i], x));
+    if (side == 0) return 0;
+    if (side > 0) m = {-m[0], -m[1], -m[2]};
+    n[i] = m;
+    len[i] = std::sqrt(dot(m, m));
+  }
+  double best = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double cosine = std::clamp(dot(n[i], n[j]) / (len[i] * len[j]), -1.0, 1.0);
+      best = std::min(best, 180.0 - std::acos(cosine) * 180.0 / 3.14159265358979323846);
+    }
+  return best;
+}
+
+}  // namespace delpsc::mesher
