@@ -4,6 +4,7 @@
 # Never links or includes mesher/.
 add_library(delpsc_verify
   verify.cpp
+  finding_kinds.cpp
   report.cpp
   assign_labels.cpp
   homology.cpp
@@ -11,6 +12,7 @@ add_library(delpsc_verify
   input_geometry.cpp
   check_vertices.cpp
   check_manifold.cpp
+  patch_orientation.cpp
   check_boundary.cpp
   check_topology.cpp
   check_tbp.cpp
@@ -23,6 +25,8 @@ add_library(delpsc_verify
   tbp/faces_cells.cpp
   tbp/compare.cpp
   power_predicates.cpp
+  mesh_predicates.cpp
+  on_element.cpp
   check_quality.cpp
 )
 target_include_directories(delpsc_verify PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "verify/context.h"
+#include "verify/mesh_predicates.h"
 #include "verify/simplices.h"
 
 namespace delpsc {
@@ -126,6 +127,52 @@ void check_patch(const VerifyContext& ctx, int p, CheckResult& r, int& bad) {
   if (r.total_findings > before) ++bad;
 }
 
+// Whether y is x in the same cyclic order (the same oriented triangle).
+bool same_cycle(const std::array<int, 3>& x, const std::array<int, 3>& y) {
+  for (int k = 0; k < 3; ++k)
+    if (y[0] == x[k] && y[1] == x[(k + 1) % 3] && y[2] == x[(k + 2) % 3]) return true;
+  return false;
+}
+
+// Each boundary face of the volume's mesh, oriented outward (its right-hand
+// normal away from the tetrahedron's fourth vertex, by the exact sign):
+// a patch naming the volume as its back side (volumes[1]) has its normal
+// pointing out of the volume, so its triangles must be oriented outward; as
+// its front side (volumes[0]), inward.
+void check_volume_sides(const VerifyContext& ctx, int vol, CheckResult& r) {
+  const auto& m = ctx.mesh;
+  std::vector<std::pair<std::array<int, 3>, int>> faces;  // (sorted face, 4 * tet + opposite vertex)
+  for (int t : ctx.volume_tets[vol])
+    for (int j = 0; j < 4; ++j) {
+      const auto& v = m.tets[t].v;
+      faces.push_back({sorted_key(std::array<int, 3>{v[(j + 1) % 4], v[(j + 2) % 4], v[(j + 3) % 4]}), 4 * t + j});
+    }
+  const auto g = group_keys(faces);
+  const std::string name = volume_name(vol);
+  for (int p : ctx.inc.volume_patches[vol]) {
+    const auto& sides = ctx.psc.patches[p].volumes;
+    if (sides[0] == sides[1]) continue;
+    for (int t : ctx.patch_triangles[p]) {
+      const auto& tri = m.triangles[t].v;
+      const auto key = sorted_key(tri);
+      const auto it = std::lower_bound(g.keys.begin(), g.keys.end(), key);
+      if (it == g.keys.end() || *it != key || g.owners[it - g.keys.begin()].size() != 1) continue;
+      const int owner = g.owners[it - g.keys.begin()][0];
+      const int w = m.tets[owner / 4].v[owner % 4];
+      const int s = orientation_sign(m.points[key[0]], m.points[key[1]], m.points[key[2]], m.points[w]);
+      if (s == 0) continue;  // a flat tetrahedron: degenerate-tet in manifold
+      // (key[0], key[1], key[2]) is outward when the fourth vertex is on its negative side.
+      const std::array<int, 3> outward = s < 0 ? key : std::array<int, 3>{key[0], key[2], key[1]};
+      const bool want_outward = sides[1] == vol;
+      if (same_cycle(outward, tri) != want_outward)
+        add_finding(r, ctx, "boundary-side-mismatch", name, {tri.begin(), tri.end()},
+                    "triangle " + simplex_text(tri) + " of " + patch_name(p) + " faces " +
+                        (want_outward ? "into " : "out of ") + name + ", but " + patch_name(p) + " names " + name +
+                        (want_outward ? " as its back side" : " as its front side"));
+    }
+  }
+}
+
 void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
   const auto& m = ctx.mesh;
   const std::string name = volume_name(vol);
@@ -150,6 +197,7 @@ void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
   for (const auto& f : minus(expected, boundary))
     add_finding(r, ctx, "patch-triangle-not-on-boundary", name, {f.begin(), f.end()},
                 "patch triangle " + simplex_text(f) + " on the boundary of " + name + " does not bound its mesh");
+  if (!ctx.labels_foreign) check_volume_sides(ctx, vol, r);
   if (r.total_findings > before) ++bad;
 }
 
@@ -161,6 +209,8 @@ CheckResult check_boundary(const VerifyContext& ctx) {
   for (size_t c = 0; c < ctx.psc.curves.size(); ++c) check_curve(ctx, static_cast<int>(c), r, bad_curves);
   for (size_t p = 0; p < ctx.psc.patches.size(); ++p) check_patch(ctx, static_cast<int>(p), r, bad_patches);
   for (size_t v = 0; v < ctx.psc.volumes.size(); ++v) check_volume(ctx, static_cast<int>(v), r, bad_volumes);
+  if (ctx.labels_foreign)
+    r.notes.push_back("volume boundary sides not judged: a foreign mesher's triangles carry its own orientation");
   r.figures = {{"curves_failing", static_cast<double>(bad_curves)},
                {"patches_failing", static_cast<double>(bad_patches)},
                {"volumes_failing", static_cast<double>(bad_volumes)}};

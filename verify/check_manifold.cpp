@@ -1,11 +1,13 @@
 // Check `manifold`: each curve mesh is a path or a cycle, each patch mesh a
 // 2-manifold with boundary, each volume mesh a 3-manifold with boundary,
-// consistently oriented. Purely combinatorial, except the inverted-tet test.
+// consistently oriented. Purely combinatorial, except the tetrahedra's
+// orientations (exact signs, mesh_predicates.h).
 #include <algorithm>
 #include <cmath>
 
-#include "psc/geometry.h"
 #include "verify/context.h"
+#include "verify/mesh_predicates.h"
+#include "verify/patch_orientation.h"
 #include "verify/simplices.h"
 #include "verify/surface_topology.h"
 
@@ -138,6 +140,7 @@ void check_patch(const VerifyContext& ctx, int p, CheckResult& r, int& bad) {
                   "the link of vertex " + std::to_string(v) + " in " + name + " has " + std::to_string(comps) +
                       " component(s) and a vertex of degree " + std::to_string(max_degree) + ": not one path or one cycle");
   }
+  if (!ctx.labels_foreign) check_patch_orientation(ctx, p, r);
   if (r.total_findings > before) ++bad;
 }
 
@@ -152,6 +155,7 @@ void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
   }
   const int before = r.total_findings;
   std::vector<std::pair<std::array<int, 4>, int>> tuses;
+  std::vector<std::pair<int, int>> signs;  // (tet, exact orientation sign)
   int positive = 0, negative = 0;
   for (int t : cells) {
     const auto& v = m.tets[t].v;
@@ -161,16 +165,20 @@ void check_volume(const VerifyContext& ctx, int vol, CheckResult& r, int& bad) {
       continue;
     }
     tuses.push_back({k, t});
-    const double o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+    const int o = orientation_sign(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
+    if (o == 0)
+      add_finding(r, ctx, "degenerate-tet", name, {v.begin(), v.end()},
+                  "tetrahedron " + std::to_string(t) + " " + simplex_text(v) + " of " + name + " has zero volume (exactly)");
+    signs.push_back({t, o});
     positive += o > 0;
     negative += o < 0;
   }
-  // Orientation by majority: the minority's tetrahedra are inverted.
+  // Orientation by majority (a foreign file may write every tetrahedron
+  // negatively): the minority's tetrahedra are inverted.
   const int majority = positive >= negative ? 1 : -1;
-  for (const auto& [k, t] : tuses) {
+  for (const auto& [t, o] : signs) {
     const auto& v = m.tets[t].v;
-    const double o = orient3d(m.points[v[0]], m.points[v[1]], m.points[v[2]], m.points[v[3]]);
-    if (o * majority < 0)
+    if (o == -majority)
       add_finding(r, ctx, "inverted-tet", name, {v.begin(), v.end()},
                   "tetrahedron " + std::to_string(t) + " " + simplex_text(v) + " of " + name + " is inverted against the others");
   }
@@ -274,6 +282,8 @@ CheckResult check_manifold(const VerifyContext& ctx) {
                     "tetrahedron " + simplex_text(g.keys[i]) + " belongs to " + volume_name(owners[0]) + " and " + volume_name(owners[1]));
     }
   }
+  if (ctx.labels_foreign)
+    r.notes.push_back("patch orientations not judged: a foreign mesher's triangles carry its own orientation");
   r.figures = {{"curves_not_manifold", static_cast<double>(bad_curves)},
                {"patches_not_manifold", static_cast<double>(bad_patches)},
                {"volumes_not_manifold", static_cast<double>(bad_volumes)}};

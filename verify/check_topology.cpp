@@ -4,10 +4,12 @@
 // by the same code); surfaces also compare orientability and boundary loops
 // per component; and the incidences read off the mesh equal the PSC's.
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include "verify/context.h"
 #include "verify/homology.h"
+#include "verify/mesh_predicates.h"
 #include "verify/simplices.h"
 #include "verify/surface_topology.h"
 
@@ -42,7 +44,7 @@ std::vector<int> volume_betti_from_boundary(const Psc& psc, const Incidences& in
     }
   }
   const auto comps = analyze_surface(tris);
-  // Signed volume per component, to tell outer boundaries from cavities.
+  // Signed volume per component (exact sign), to tell outer boundaries from cavities.
   std::vector<std::pair<std::array<int, 1>, int>> vuses;
   for (size_t i = 0; i < tris.size(); ++i)
     for (int v : tris[i]) vuses.push_back({{v}, static_cast<int>(i)});
@@ -50,21 +52,10 @@ std::vector<int> volume_betti_from_boundary(const Psc& psc, const Incidences& in
   UnionFind uf(static_cast<int>(tris.size()));
   for (const auto& o : vg.owners)
     for (size_t i = 1; i < o.size(); ++i) uf.unite(o[0], o[i]);
-  std::vector<int> roots;
-  for (size_t i = 0; i < tris.size(); ++i) roots.push_back(uf.find(static_cast<int>(i)));
-  std::vector<int> distinct = roots;
-  std::sort(distinct.begin(), distinct.end());
-  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-  std::vector<double> signed_volume(distinct.size(), 0);
-  for (size_t i = 0; i < tris.size(); ++i) {
-    const auto& a = psc.vertices[tris[i][0]];
-    const auto& b = psc.vertices[tris[i][1]];
-    const auto& c = psc.vertices[tris[i][2]];
-    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
-    signed_volume[std::lower_bound(distinct.begin(), distinct.end(), roots[i]) - distinct.begin()] += det / 6.0;
-  }
+  std::map<int, std::vector<std::array<int, 3>>> per_root;
+  for (size_t i = 0; i < tris.size(); ++i) per_root[uf.find(static_cast<int>(i))].push_back(tris[i]);
   int outer = 0;
-  for (double s : signed_volume) outer += s > 0;
+  for (const auto& [root, component] : per_root) outer += enclosed_volume_sign(psc.vertices, component) > 0;
   int genus = 0;
   for (const auto& c : comps) genus += (2 - c.euler) / 2;
   const int k = static_cast<int>(comps.size());
@@ -170,7 +161,8 @@ CheckResult check_topology(const VerifyContext& ctx) {
     if (ms.loops != iloops)
       mismatch("boundary-loops-mismatch", name, "boundary loops", std::to_string(ms.loops), std::to_string(iloops));
     // Per component, when the input's components are known from its geometry.
-    if (!(ex && (ex->betti || ex->orientable || ex->boundary_loops)) && same_betti(mb, ib) && ms.per_component != is.per_component)
+    // Per component, also when `expected` gives the totals: the input's components are its triangles'.
+    if (same_betti(mb, ib) && ms.per_component != is.per_component)
       mismatch("component-mismatch", name, "components (euler, orientable, loops) differing from", "the input's", "");
     table.push_back({{"element", name}, {"mesh_betti", betti_json(mb)}, {"input_betti", betti_json(ib)},
                      {"mesh_euler", mchi}, {"input_euler", ichi}, {"mesh_orientable", ms.orientable},

@@ -1,13 +1,15 @@
 // Check `vertices`: every vertex of Skl_i S|sigma lies on sigma (T2's
 // "vertices only in sigma"), measured against the input geometry with a
-// tolerance relative to the bounding box. Also the corners are present and
-// each point's recorded dimension agrees with where it lies.
+// tolerance relative to the bounding box, decided exactly (on_element.h).
+// Also the corners are present and each point's recorded dimension agrees
+// with where it lies.
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
 
 #include "verify/context.h"
+#include "verify/on_element.h"
 #include "verify/simplices.h"
 
 namespace delpsc {
@@ -40,7 +42,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
   const auto& m = ctx.mesh;
   const double diag = ctx.geometry.diagonal() > 0 ? ctx.geometry.diagonal() : 1.0;
   double max_corner = 0, max_curve = 0, max_patch = 0;
-  int outside_volume = 0;
+  int outside_volume = 0, undecided_inside = 0;
 
   for (size_t k = 0; k < ctx.psc.corners.size(); ++k) {
     const int v = ctx.corner_vertex[k];
@@ -53,7 +55,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
     const Point3& b = ctx.psc.vertices[ctx.psc.corners[k]];
     const double d = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
     max_corner = std::max(max_corner, d);
-    if (d > ctx.tol)
+    if (!on_corner(ctx, static_cast<int>(k), a))
       add_finding(r, ctx, "vertex-off-corner", corner_name(static_cast<int>(k)), {v},
                   "vertex " + std::to_string(v) + " of " + corner_name(static_cast<int>(k)) + " is " + fmt(d / diag) +
                       " diagonals from the corner");
@@ -64,7 +66,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
        })) {
     const double d = ctx.geometry.curve_distance(c, m.points[v]);
     max_curve = std::max(max_curve, d);
-    if (d > ctx.tol)
+    if (!on_curve(ctx, c, m.points[v], d))
       add_finding(r, ctx, "vertex-off-curve", curve_name(c), {v},
                   "vertex " + std::to_string(v) + " of the mesh of " + curve_name(c) + " is " + fmt(d / diag) +
                       " diagonals off the curve");
@@ -75,7 +77,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
        })) {
     const double d = ctx.geometry.patch_distance(p, m.points[v]);
     max_patch = std::max(max_patch, d);
-    if (d > ctx.tol)
+    if (!on_patch(ctx, p, m.points[v], d))
       add_finding(r, ctx, "vertex-off-patch", patch_name(p), {v},
                   "vertex " + std::to_string(v) + " of the mesh of " + patch_name(p) + " is " + fmt(d / diag) +
                       " diagonals off the patch");
@@ -89,13 +91,15 @@ CheckResult check_vertices(const VerifyContext& ctx) {
     for (int p : ctx.inc.volume_patches[vol])
       for (int t : ctx.patch_triangles[p])
         for (int v : m.triangles[t].v)
-          if (ctx.geometry.patch_distance(p, m.points[v]) <= ctx.tol) on_boundary[vol][v] = 1;
+          if (on_patch(ctx, p, m.points[v], ctx.geometry.patch_distance(p, m.points[v]))) on_boundary[vol][v] = 1;
   }
   for (const auto& [v, vol] : vertex_element_pairs(ctx.volume_tets, [&](int t) {
          return std::vector<int>(m.tets[t].v.begin(), m.tets[t].v.end());
        })) {
     if (on_boundary[vol][v]) continue;
-    if (!ctx.geometry.in_volume(vol, m.points[v], ctx.tol)) {
+    const int inside = in_volume_exact(ctx, vol, m.points[v]);
+    if (inside == 0) ++undecided_inside;
+    if (inside < 0) {
       ++outside_volume;
       add_finding(r, ctx, "vertex-outside-volume", volume_name(vol), {v},
                   "vertex " + std::to_string(v) + " of the mesh of " + volume_name(vol) + " lies outside the volume");
@@ -125,13 +129,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
       if (!used[v] || dim < 0) continue;
       ++dimension_checked;
       const Point3& p = m.points[v];
-      int actual = 3;
-      if (ctx.geometry.nearest_patch(p).second <= ctx.tol) actual = 2;
-      if (ctx.geometry.nearest_curve(p).second <= ctx.tol) actual = 1;
-      for (int corner : ctx.psc.corners) {
-        const Point3& q = ctx.psc.vertices[corner];
-        if (std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) <= ctx.tol) actual = 0;
-      }
+      const int actual = on_some_corner(ctx, p) ? 0 : on_some_curve(ctx, p) ? 1 : on_some_patch(ctx, p) ? 2 : 3;
       if (actual != dim)
         add_finding(r, ctx, "point-dimension-mismatch", "mesh", {static_cast<int>(v)},
                     "vertex " + std::to_string(v) + " is recorded with dimension " + std::to_string(dim) +
@@ -139,6 +137,9 @@ CheckResult check_vertices(const VerifyContext& ctx) {
     }
   }
 
+  if (undecided_inside > 0)
+    mark_undecided(r, std::to_string(undecided_inside) + " volume vertices whose every probe passes exactly through an "
+                          "edge or vertex of the volume's boundary: inside or outside not decided");
   r.figures = {{"max_corner_distance_rel", max_corner / diag},
                {"max_curve_distance_rel", max_curve / diag},
                {"max_patch_distance_rel", max_patch / diag},

@@ -27,9 +27,13 @@ struct VerifyContext {
   std::vector<int> corner_vertex;
   // Cells whose label is -1 (a foreign cell no element could claim).
   std::vector<int> unassigned_edges, unassigned_triangles, unassigned_tets;
+  // The file's labels were foreign and assigned by geometry: another mesher's
+  // triangles carry its own orientation, which the output contract does not bind.
+  bool labels_foreign = false;
 };
 
 // Adds a finding to r (listing it while under the cap) and marks r failed.
+// Throws std::logic_error when kind is not in the registry (finding_kinds.h).
 void add_finding(CheckResult& r, const VerifyContext& ctx, std::string kind, std::string element,
                  std::vector<int> simplex, std::string message);
 

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 #include "psc/errors.h"
 #include "verify/context.h"
+#include "verify/finding_kinds.h"
+#include "verify/patch_orientation.h"
 
 namespace delpsc {
 
@@ -62,6 +65,8 @@ void mark_undecided(CheckResult& r, std::string reason) {
 
 void add_finding(CheckResult& r, const VerifyContext& ctx, std::string kind, std::string element,
                  std::vector<int> simplex, std::string message) {
+  // An unregistered kind is a bug in verify, never a finding about the mesh.
+  if (!find_finding_kind(kind)) throw std::logic_error("add_finding: unregistered finding kind '" + kind + "'");
   r.status = CheckStatus::Fail;
   ++r.total_findings;
   if (static_cast<int>(r.findings.size()) < ctx.options.max_findings)
@@ -130,7 +135,7 @@ VerifyReport verify_mesh(const Psc& psc, const StratifiedMesh& input_mesh, const
   }
   const StratifiedMesh& mesh = relabelled ? *relabelled : input_mesh;
 
-  VerifyContext ctx{psc, mesh, options, inc, geometry, tol, {}, {}, {}, {}, {}, {}, {}};
+  VerifyContext ctx{psc, mesh, options, inc, geometry, tol, {}, {}, {}, {}, {}, {}, {}, relabelled.has_value()};
   ctx.curve_edges.resize(psc.curves.size());
   ctx.patch_triangles.resize(psc.patches.size());
   ctx.volume_tets.resize(psc.volumes.size());
@@ -180,7 +185,7 @@ StratifiedMesh restricted_delaunay_complex(const Psc& psc, const std::vector<Poi
   const InputGeometry geometry(psc);
   const Incidences inc = derive_incidences(psc);
   const double tol = options.tolerance_rel * geometry.diagonal();
-  VerifyContext ctx{psc, mesh, options, inc, geometry, tol, {}, {}, {}, {}, {}, {}, {}};
+  VerifyContext ctx{psc, mesh, options, inc, geometry, tol, {}, {}, {}, {}, {}, {}, {}, false};
   ctx.curve_edges.resize(psc.curves.size());
   ctx.patch_triangles.resize(psc.patches.size());
   ctx.volume_tets.resize(psc.volumes.size());
@@ -198,8 +203,12 @@ StratifiedMesh restricted_delaunay_complex(const Psc& psc, const std::vector<Poi
   }
   for (size_t c = 0; c < rs.curve_edges.size(); ++c)
     for (const auto& e : rs.curve_edges[c]) out.edges.push_back({e, static_cast<int>(c)});
+  // Oriented like the patch's input triangles, as the output contract asks.
   for (size_t p = 0; p < rs.patch_triangles.size(); ++p)
-    for (const auto& t : rs.patch_triangles[p]) out.triangles.push_back({t, static_cast<int>(p)});
+    for (auto t : rs.patch_triangles[p]) {
+      if (patch_orientation_vote(ctx, static_cast<int>(p), t) < 0) std::swap(t[1], t[2]);
+      out.triangles.push_back({t, static_cast<int>(p)});
+    }
   for (size_t v = 0; v < rs.volume_tets.size(); ++v)
     for (auto t : rs.volume_tets[v]) {
       // Positively oriented, as a mesher would write them.
