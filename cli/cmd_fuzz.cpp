@@ -79,6 +79,9 @@ int run_one(const FuzzArgs& a) {
     failures.push_back({{"property", f.property}, {"message", f.message}, {"path", path}});
   }
   j["failures"] = failures;
+  nlohmann::json undecided = nlohmann::json::array();
+  for (const auto& u : outcome.undecided) undecided.push_back({{"property", u.property}, {"message", u.message}});
+  j["undecided"] = undecided;
   std::cout << j.dump() << "\n";
   return kExitOk;
 }
@@ -94,8 +97,8 @@ int run_campaign(const FuzzArgs& a) {
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::atomic<long> next{0};
   std::mutex mu;
-  long tried = 0, failed_cases = 0;
-  std::map<std::string, int> by_property;
+  long tried = 0, failed_cases = 0, undecided_cases = 0;
+  std::map<std::string, int> by_property, undecided_by_property;
   std::map<std::string, int> by_family;
   std::vector<std::string> paths;
 
@@ -125,6 +128,13 @@ int run_campaign(const FuzzArgs& a) {
       try {
         const auto j = nlohmann::json::parse(r.out);
         if (!j["failures"].empty()) ++failed_cases;
+        // Undecided is counted apart: never a pass, never a failure.
+        if (j["failures"].empty() && !j.value("undecided", nlohmann::json::array()).empty()) ++undecided_cases;
+        for (const auto& u : j.value("undecided", nlohmann::json::array())) {
+          ++undecided_by_property[u["property"].get<std::string>()];
+          std::cerr << "delpsc fuzz: " << u["property"].get<std::string>() << " undecided: "
+                    << j["reproduce"].get<std::string>() << "\n  " << u["message"].get<std::string>() << "\n";
+        }
         for (const auto& f : j["failures"]) {
           ++by_property[f["property"].get<std::string>()];
           paths.push_back(f["path"].get<std::string>());
@@ -146,12 +156,15 @@ int run_campaign(const FuzzArgs& a) {
   const double minutes = elapsed() / 60;
   std::cout << "delpsc fuzz: " << tried << " cases in " << std::fixed << std::setprecision(1) << minutes
             << " min with " << jobs << " jobs (" << std::setprecision(1) << (minutes > 0 ? tried / minutes : 0)
-            << " cases/min), " << failed_cases << " failing\n";
+            << " cases/min), " << failed_cases << " failing, " << undecided_cases << " undecided\n";
   std::cout << "  cases by family:";
   for (const auto& [f, n] : by_family) std::cout << " " << f << "=" << n;
   std::cout << "\n  failures by property:";
   if (by_property.empty()) std::cout << " none";
   for (const auto& [p, n] : by_property) std::cout << " " << p << "=" << n;
+  std::cout << "\n  undecided by property:";
+  if (undecided_by_property.empty()) std::cout << " none";
+  for (const auto& [p, n] : undecided_by_property) std::cout << " " << p << "=" << n;
   std::cout << "\n";
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
@@ -164,7 +177,8 @@ int run_campaign(const FuzzArgs& a) {
     std::cout << (a.no_manifest ? "  keep one as a regression case with `delpsc fuzz --keep FILE.case.json`\n"
                                 : "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test "
                                   "once committed)\n");
-  return failed_cases == 0 ? kExitOk : kExitCheckFailed;
+  if (failed_cases > 0) return kExitCheckFailed;
+  return undecided_cases > 0 ? kExitUndecided : kExitOk;
 }
 
 // Copies counterexamples found elsewhere (by the ctest properties) into the
@@ -184,15 +198,17 @@ int run_keep(const FuzzArgs& a) {
 }
 
 // Judges kept counterexamples again: exit 0 when every one is as its status
-// says (open: still fails; fixed: holds), 1 otherwise.
+// says (open: exactly the recorded properties fail, an xfail; fixed: every
+// property holds), 4 when one could not be judged, 1 otherwise.
 int run_replay(const FuzzArgs& a) {
-  bool all_as_expected = true;
+  bool failed = false, undecided = false;
   for (const std::string& path : a.replay) {
     const ReplayResult r = replay_counterexample(path);
-    std::cout << path << ": " << r.summary << "\n";
-    all_as_expected = all_as_expected && r.as_expected;
+    std::cout << path << ": " << r.verdict << ": " << r.summary << "\n";
+    failed = failed || r.verdict == "fail";
+    undecided = undecided || r.verdict == "undecided";
   }
-  return all_as_expected ? kExitOk : kExitCheckFailed;
+  return failed ? kExitCheckFailed : (undecided ? kExitUndecided : kExitOk);
 }
 
 }  // namespace
@@ -210,7 +226,8 @@ void add_fuzz_command(CLI::App& app, Action& action) {
   sub->add_flag("--no-manifest", args->no_manifest, "keep counterexamples out of the manifest");
   sub->add_option("--replay", args->replay,
                   "judge kept counterexamples (.case.json) again instead of a campaign; exit 0 when each is as "
-                  "its status says (open: still fails, fixed: holds)")
+                  "its status says (open: exactly the recorded properties fail, fixed: every one holds), 4 when "
+                  "one could not be judged")
       ->check(CLI::ExistingFile);
   sub->add_option("--keep", args->keep,
                   "copy counterexamples (.case.json, e.g. from the ctest properties) into --out and add them to "

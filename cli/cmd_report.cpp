@@ -24,7 +24,14 @@ int print_summary(const nlohmann::json& results, const std::string& dir) {
   std::cout << "report: " << results["cases"].size() << " runs:";
   for (const auto& [verdict, n] : s.items()) std::cout << " " << n.get<int>() << " " << verdict;
   std::cout << "\n  " << dir << "/index.html\n  " << dir << "/results.json\n";
-  return s.size() == 1 && s.contains("pass") ? kExitOk : kExitCheckFailed;
+  // pass and xfail (an open regression case failing as recorded) are green;
+  // undecided is never a pass but not a failure either.
+  bool failed = false, undecided = false;
+  for (const auto& [verdict, n] : s.items()) {
+    if (verdict == "undecided") undecided = true;
+    else if (verdict != "pass" && verdict != "xfail") failed = true;
+  }
+  return failed ? kExitCheckFailed : (undecided ? kExitUndecided : kExitOk);
 }
 
 int run_report_command(ReportArgs args) {
@@ -45,7 +52,7 @@ void add_report_command(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand(
       "report", "Mesh, verify and draw every selected corpus case (each in a child process with time and memory "
                 "limits); write results.json and index.html, compared with the previous report beside it. "
-                "Exit 1 when any run does not pass");
+                "Exit 1 when any run fails (xfail, an open regression case failing as recorded, does not), 4 when none fails but one is undecided");
   sub->add_option("-o,--output", args->options.out_dir, "report folder, e.g. reports/2026-12-12");
   sub->add_option("--manifest", args->options.manifest, "corpus manifest")->capture_default_str();
   sub->add_option("--tags", args->options.tags, "run only cases with one of these tags (smoke, nightly, cad, ...)")

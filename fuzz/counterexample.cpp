@@ -90,8 +90,13 @@ Counterexample read_counterexample(const std::string& path) {
     k.options.time_limit_s = o.at("time_limit_s").get<double>();
     k.options.check_determinism = o.at("check_determinism").get<bool>();
     k.rc_params = j.value("rc_params", "");
-    for (const json& f : j.value("failures", json::array()))
+    for (const json& f : j.value("failures", json::array())) {
       if (f.value("property", "") == k.property) k.message = f.value("message", "");
+      k.failing.push_back(f.value("property", ""));
+    }
+    k.failing.push_back(k.property);
+    std::sort(k.failing.begin(), k.failing.end());
+    k.failing.erase(std::unique(k.failing.begin(), k.failing.end()), k.failing.end());
     k.psc_path = (std::filesystem::path(path).parent_path() / j.at("input").get<std::string>()).string();
   } catch (const json::exception& e) {
     throw InputError("counterexample", path, path + ": malformed counterexample (" + std::string(e.what()) + ")");
@@ -141,6 +146,56 @@ bool add_to_manifest(const std::string& case_json_path, const std::string& manif
   return true;
 }
 
+namespace {
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "none" : s;
+}
+
+std::vector<std::string> minus(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+ReplayResult judge_replay(const Counterexample& k, const FuzzOutcome& outcome, const std::string& path) {
+  ReplayResult r;
+  r.property_holds = !outcome.fails(k.property) && !outcome.undecided_on(k.property);
+  const std::vector<std::string> failing = outcome.failing_properties();
+  const std::vector<std::string> expected = k.status == "open" ? k.failing : std::vector<std::string>{};
+  const auto added = minus(failing, expected), gone = minus(expected, failing);
+  std::string found;
+  for (const auto& f : outcome.failures)
+    if (f.property == k.property) found = f.message;
+  std::string undecided;
+  for (const auto& u : outcome.undecided) undecided += (undecided.empty() ? "" : "; ") + u.property + ": " + u.message;
+  if (added.empty() && gone.empty() && undecided.empty()) {
+    r.verdict = k.status == "open" ? "xfail" : "pass";
+    r.summary = k.status == "open" ? "XFAIL (open): " + joined(failing) + " fail as recorded: " + found
+                                   : k.property + " holds (fixed), and every other property";
+  } else if (added.empty() && !undecided.empty()) {
+    r.verdict = "undecided";
+    r.summary = "UNDECIDED: " + undecided;
+  } else {
+    r.verdict = "fail";
+    if (k.status == "fixed")
+      r.summary = "REGRESSION: " + joined(failing) + " fail again on " + k.psc_path + ": " + found;
+    else if (!added.empty())
+      r.summary = "NEW FAILURE on an open case: " + joined(added) + " (recorded: " + joined(expected) + ")";
+    else
+      r.summary = joined(gone) + " now hold on " + k.psc_path +
+                  (r.property_holds ? ": set \"status\": \"fixed\" in " + path : ": update \"failures\" in " + path) +
+                  " (still failing: " + joined(failing) + ")";
+    if (!undecided.empty()) r.summary += "; undecided: " + undecided;
+  }
+  r.as_expected = r.verdict == "pass" || r.verdict == "xfail";
+  return r;
+}
+
 ReplayResult replay_counterexample(const std::string& path) {
   const Counterexample k = read_counterexample(path);
   // The kept file, not the generator: a later change of a family must not
@@ -151,20 +206,7 @@ ReplayResult replay_counterexample(const std::string& path) {
   FuzzOptions options = k.options;
   if (k.property != "terminates") options.time_limit_s *= 10;
   const FuzzOutcome outcome = run_fuzz_input(read_psc_json(k.psc_path), k.input, options);
-  ReplayResult r;
-  r.property_holds = !outcome.fails(k.property);
-  r.as_expected = r.property_holds == (k.status == "fixed");
-  std::string found;
-  for (const auto& f : outcome.failures)
-    if (f.property == k.property) found = f.message;
-  if (k.status == "open")
-    r.summary = r.property_holds ? k.property + " now holds on " + k.psc_path +
-                                       ": set \"status\": \"fixed\" in " + path + " so it stays fixed"
-                                 : k.property + " still fails (open): " + found;
-  else
-    r.summary = r.property_holds ? k.property + " holds (fixed)"
-                                 : "REGRESSION: " + k.property + " fails again on " + k.psc_path + ": " + found;
-  return r;
+  return judge_replay(k, outcome, path);
 }
 
 }  // namespace delpsc

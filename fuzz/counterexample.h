@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "fuzz/fuzz.h"
 
@@ -15,6 +16,9 @@ struct Counterexample {
   GeneratorCase input;        // how the input was generated
   std::string property;       // the property that failed
   std::string message;        // its first finding when it was kept
+  // Every property that failed when it was kept (sorted; holds `property`):
+  // a replay of an open case must fail exactly these.
+  std::vector<std::string> failing;
   FuzzOptions options;        // lambda sequence and budgets it was judged with
   // "open": the property still fails (the replay expects the failure);
   // "fixed": it holds now and must keep holding.
@@ -45,11 +49,21 @@ bool add_to_manifest(const std::string& case_json_path, const std::string& manif
 
 struct ReplayResult {
   bool property_holds = false;
-  bool as_expected = false;   // holds when "fixed", still fails when "open"
+  // "pass" (fixed: every property holds), "xfail" (open: exactly the
+  // recorded properties fail), "undecided" (a property the verdict rests on
+  // could not be judged) or "fail" (anything else: a new failure, a recorded
+  // one that now holds, or a fixed case failing again).
+  std::string verdict;
+  bool as_expected = false;   // verdict is "pass" or "xfail"
   std::string summary;        // one line a person can act on
 };
 
-// Judges the kept input again with the recorded options.
+// The verdict of a replay whose outcome is known: its failing properties
+// against the recorded ones and the status.
+ReplayResult judge_replay(const Counterexample& k, const FuzzOutcome& outcome, const std::string& case_json_path);
+
+// Judges the kept input again with the recorded options and compares the
+// whole set of failing properties with the recorded one.
 ReplayResult replay_counterexample(const std::string& case_json_path);
 
 }  // namespace delpsc

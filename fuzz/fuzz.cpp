@@ -1,5 +1,6 @@
 #include "fuzz/fuzz.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -58,6 +59,19 @@ std::string first_findings(const VerifyReport& report, const std::vector<std::st
   return out;
 }
 
+// The checks among `checks` that are undecided, with their first reason ("" when none).
+std::string undecided_checks(const VerifyReport& report, const std::vector<std::string>& checks) {
+  std::string out;
+  for (const std::string& name : checks) {
+    const CheckResult* r = report.find(name);
+    if (!r || r->status != CheckStatus::Undecided) continue;
+    out += name + " undecided";
+    if (!r->undecided_reasons.empty()) out += " (" + r->undecided_reasons.front() + ")";
+    out += "; ";
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& fuzz_property_names() {
@@ -71,6 +85,20 @@ bool FuzzOutcome::fails(const std::string& property) const {
   for (const auto& f : failures)
     if (f.property == property) return true;
   return false;
+}
+
+bool FuzzOutcome::undecided_on(const std::string& property) const {
+  for (const auto& f : undecided)
+    if (f.property == property) return true;
+  return false;
+}
+
+std::vector<std::string> FuzzOutcome::failing_properties() const {
+  std::vector<std::string> out;
+  for (const auto& f : failures) out.push_back(f.property);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::vector<std::string> default_fuzz_families() {
@@ -101,6 +129,9 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
   out.input = c;
   auto fail = [&](const std::string& property, const std::string& message) {
     out.failures.push_back({property, message});
+  };
+  auto undecided = [&](const std::string& property, const std::string& message) {
+    if (!out.fails(property) && !out.undecided_on(property)) out.undecided.push_back({property, message});
   };
   try {
     const ValidationResult valid = validate(psc);
@@ -137,6 +168,8 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
         const VerifyReport report = verify_mesh(psc, result.mesh, vo);
         const std::string t12 = first_findings(report, {"vertices", "manifold", "boundary"});
         if (!t12.empty()) fail("t1-t2", at + t12);
+        const std::string t12_undecided = undecided_checks(report, {"vertices", "manifold", "boundary"});
+        if (t12.empty() && !t12_undecided.empty()) undecided("t1-t2", at + t12_undecided);
         // Edelsbrunner-Shah: a restricted Delaunay complex with the topological
         // ball property is homeomorphic to the input, at any lambda. A failure
         // is a mesher bug or a gap in the tbp checker.
@@ -145,9 +178,13 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
         if (t12.empty() && tbp && tbp->status == CheckStatus::Pass && !topology.empty() &&
             !out.fails("tbp-implies-homeomorphic"))
           fail("tbp-implies-homeomorphic", at + "tbp passes but " + topology);
+        if (t12.empty() && tbp && tbp->status == CheckStatus::Undecided && !topology.empty())
+          undecided("tbp-implies-homeomorphic", at + "topology fails and " + undecided_checks(report, {"tbp"}));
         if (finest) {
           const std::string homeo = first_findings(report, {"topology", "tbp"});
           if (!homeo.empty()) fail("homeomorphic", at + homeo);
+          const std::string homeo_undecided = undecided_checks(report, {"topology", "tbp"});
+          if (homeo.empty() && !homeo_undecided.empty()) undecided("homeomorphic", at + homeo_undecided);
         }
         if (h == 0 && options.check_determinism) {
           const MeshResult again = mesh_psc(psc, params);

@@ -48,10 +48,16 @@ struct PropertyFailure {
 struct FuzzOutcome {
   GeneratorCase input;
   std::vector<PropertyFailure> failures;  // empty when every property held
+  // Properties the checkers could not judge (a check they rest on was
+  // undecided and none failed): never counted as holding, nor as failing.
+  std::vector<PropertyFailure> undecided;
   double seconds = 0;
   long mesh_vertices = 0;  // at the finest lambda reached
-  bool ok() const { return failures.empty(); }
+  bool ok() const { return failures.empty() && undecided.empty(); }
   bool fails(const std::string& property) const;
+  bool undecided_on(const std::string& property) const;
+  // Failing properties, sorted ("failures" of a kept case are compared with it).
+  std::vector<std::string> failing_properties() const;
 };
 
 FuzzOutcome run_fuzz_case(const GeneratorCase& c, const FuzzOptions& options);

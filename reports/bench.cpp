@@ -100,6 +100,13 @@ const char* const kCriteriaNote =
     "memory: KB/v = peak of the process / vertices; net/v = (peak - peak before meshing) / vertices, without the\n"
     "  executable, its libraries and the input that every tool's process holds alike\n";
 
+// "pass", "fail" or "undecided" (exit 4: never counted as a pass), else how the child ended.
+std::string verify_verdict(const ChildResult& child, const json& verify) {
+  if (!verify.is_null() && verify.contains("status")) return verify["status"].get<std::string>();
+  if (child.outcome == ChildResult::Outcome::Exited && child.exit_code == 4) return "undecided";
+  return child.describe();
+}
+
 json verdicts_of(const json& verify) {
   json v = json::object();
   if (verify.is_null() || !verify.contains("checks")) return v;
@@ -193,6 +200,7 @@ json run_bench(const BenchOptions& options) {
           const ChildResult v = run_child({ctx.delpsc_binary, "verify", input, output, "--json", verify_json}, limits);
           const json vj = read_json_file(verify_json);
           row["verify"] = vj.is_null() ? json(v.describe()) : verdicts_of(vj);
+          row["verify_verdict"] = verify_verdict(v, vj);
           row["quality"] = quality_of(vj, options.rho);
         }
         std::cerr << "bench: " << tag << " " << tool << ": " << row["vertices"] << " vertices in " << row["mesh_seconds"]
@@ -203,6 +211,10 @@ json run_bench(const BenchOptions& options) {
   }
   json bench = {{"format", "delpsc-bench"}, {"version", 1}, {"rho", options.rho}, {"repeats", options.repeats},
                 {"rows", rows}};
+  json counts = json::object();  // verify verdicts: pass, fail and undecided apart
+  for (const json& row : rows)
+    if (row.contains("verify_verdict")) counts[row["verify_verdict"].get<std::string>()] = counts.value(row["verify_verdict"].get<std::string>(), 0) + 1;
+  bench["verify_verdicts"] = counts;
   // Throughput and memory per vertex, then ratios against DelPSC for the
   // same case and size. Each ratio is tool / DelPSC.
   auto vps = [](const json& r) { return r["vertices"].get<double>() / std::max(1e-9, r["mesh_seconds"].get<double>()); };
@@ -275,6 +287,11 @@ std::string bench_table(const json& bench) {
       << "  ";
     if (r.contains("verify") && r["verify"].is_object())
       for (const auto& [check, status] : r["verify"].items()) t << check << ":" << status.get<std::string>() << " ";
+    t << "\n";
+  }
+  if (bench.contains("verify_verdicts") && !bench["verify_verdicts"].empty()) {
+    t << "verify verdicts:";
+    for (const auto& [verdict, n] : bench["verify_verdicts"].items()) t << " " << n.get<int>() << " " << verdict;
     t << "\n";
   }
   t << kCriteriaNote;

@@ -1,5 +1,7 @@
 #include "reports/case_runner.h"
 
+#include "reports/expected_failures.h"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,6 +13,7 @@
 #include "generators/generators.h"
 #include "harness/child_process.h"
 #include "psc/errors.h"
+#include "reports/expected_failures.h"
 #include "reports/run_files.h"
 #include "psc/mesh_io.h"
 #include "psc/psc_json.h"
@@ -36,6 +39,7 @@ std::string outcome_of(const ChildResult& r) {
     case 0: return "ok";
     case 1: return "failed";
     case 2: return "bad_input";
+    case 4: return "undecided";  // a check could not decide: never a pass, never a crash
     default: return "error";
   }
 }
@@ -203,31 +207,39 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
 
   // Expectations.
   json expectations = json::array();
-  bool all_met = mesh_outcome == "ok";
-  if (mesh_outcome != "ok")
+  std::vector<std::pair<std::string, std::string>> unmet;  // (check, found)
+  if (mesh_outcome != "ok") {
     expectations.push_back({{"what", "the mesher finishes with status ok"}, {"met", false}, {"found", mesh_outcome}});
+    unmet.push_back({"mesh", mesh_outcome});
+  }
   for (const std::string& check : p.must_pass) {
     const std::string status = checks.contains(check) ? checks[check]["status"].get<std::string>() : "not run";
     const bool met = status == "pass";
-    all_met = all_met && met;
+    if (!met) unmet.push_back({check, status});
     expectations.push_back({{"what", check + " passes"}, {"met", met}, {"found", status}});
   }
   for (const auto& [key, range] : p.counts) {
     const double n = rec["counts"].value(key, -1.0);
     const bool met = n >= range[0] && n <= range[1];
-    all_met = all_met && met;
+    if (!met) unmet.push_back({"counts", "out of range"});
     expectations.push_back({{"what", key + " in [" + number_text(range[0]) + ", " + number_text(range[1]) + "]"}, {"met", met},
                             {"found", n}});
   }
   rec["expectations"] = expectations;
+  const ExpectedFailure expected = expected_failure(c, p, input);
+  if (!expected.checks.empty()) rec["expected_to_fail"] = {{"checks", expected.checks}, {"case_json", expected.case_json}};
   if (ctx.render) rec["pictures"] = render_pictures(mesh, dir, ctx, has_tets);
 
   const std::string verify_outcome = rec["verify"]["outcome"];
   if (verify_outcome == "crash" || verify_outcome == "timeout")
     return finish(verify_outcome, "the checker " + verified.describe());
-  if (verify_outcome != "ok" && verify_outcome != "failed")
+  if (verify_outcome != "ok" && verify_outcome != "failed" && verify_outcome != "undecided")
     return finish("error", "the checker " + verified.describe() + ": " + verified.err.substr(0, 300));
-  return finish(all_met ? "pass" : "fail", "");
+  const std::string verdict = expectation_verdict(unmet, expected);
+  if (verdict == "fail" && unmet.empty())
+    return finish(verdict, "an open regression case passes: set \"status\": \"fixed\" in " + expected.case_json);
+  if (verdict == "xfail") return finish(verdict, "expected failure (open in " + expected.case_json + ")");
+  return finish(verdict, "");
 }
 
 }  // namespace delpsc

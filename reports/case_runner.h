@@ -29,8 +29,10 @@ std::string case_id(const CorpusCase& c, const ParamSet& p);
 // The case's record for results.json: identity (source, parameters),
 // outcome of each step (ok, budget_exhausted, bad_input, failed, crash,
 // timeout), the checks' statuses and figures, expectations met or not,
-// pictures, and an overall verdict ("pass", "fail", "crash", "timeout",
-// "error"). Never throws for what a case does.
+// pictures, and an overall verdict ("pass", "fail", "undecided" (a check
+// could not decide; never a pass), "xfail" (an open regression case failing
+// as recorded, expected_failures.h), "crash", "timeout", "error"). Never
+// throws for what a case does.
 nlohmann::json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx);
 
 }  // namespace delpsc

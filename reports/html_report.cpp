@@ -36,6 +36,8 @@ std::string css_class(const std::string& status) {
   if (status == "fail" || status == "failed") return "fail";
   if (status == "crash" || status == "timeout" || status == "error") return "broken";
   if (status == "budget_exhausted") return "warn";
+  if (status == "undecided") return "undecided";
+  if (status == "xfail") return "xfail";
   return "na";
 }
 
@@ -44,7 +46,7 @@ body{font-family:sans-serif;margin:1.5em;color:#222}
 table{border-collapse:collapse;font-size:13px}
 th,td{border:1px solid #bbb;padding:3px 7px;text-align:left}
 th{background:#eee}
-td.pass{background:#c8ecc8} td.fail{background:#f4b6b6} td.broken{background:#d9a0ff}
+td.pass{background:#c8ecc8} td.fail{background:#f4b6b6} td.broken{background:#d9a0ff} td.undecided{background:#ffe08a} td.xfail{background:#dde8dd}
 td.warn{background:#ffe08a} td.na{background:#f2f2f2;color:#888}
 .figures{font-size:12px;color:#444} img{border:1px solid #ccc;margin:4px}
 code{background:#f4f4f4;padding:1px 3px}
@@ -148,8 +150,10 @@ json compare_results(const json& current, const json& previous) {
     const auto it = before.find(str(c, "id"));
     if (it == before.end()) continue;
     const std::string now = str(c, "verdict");
-    if (it->second == "pass" && now != "pass") out["newly_failing"].push_back(str(c, "id"));
-    if (it->second != "pass" && now == "pass") out["newly_fixed"].push_back(str(c, "id"));
+    // pass and xfail are green; undecided is not.
+    const auto green = [](const std::string& v) { return v == "pass" || v == "xfail"; };
+    if (green(it->second) && !green(now)) out["newly_failing"].push_back(str(c, "id"));
+    if (!green(it->second) && green(now)) out["newly_fixed"].push_back(str(c, "id"));
   }
   return out;
 }

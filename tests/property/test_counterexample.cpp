@@ -110,7 +110,52 @@ TEST(Counterexample, OpenCaseThatStillFailsIsAsExpected) {
   const ReplayResult r = replay_counterexample(path);
   EXPECT_FALSE(r.property_holds);
   EXPECT_TRUE(r.as_expected) << r.summary;
-  EXPECT_NE(r.summary.find("still fails"), std::string::npos) << r.summary;
+  EXPECT_EQ(r.verdict, "xfail") << r.summary;
+}
+
+// The whole set of failing properties is compared with the recorded one.
+Counterexample open_case(std::vector<std::string> failing) {
+  Counterexample k;
+  k.property = failing.front();
+  k.failing = failing;
+  k.status = "open";
+  return k;
+}
+
+FuzzOutcome outcome_failing(const std::vector<std::string>& properties) {
+  FuzzOutcome o;
+  for (const auto& p : properties) o.failures.push_back({p, "found"});
+  return o;
+}
+
+TEST(Counterexample, ReplayOfAnOpenCaseIsAnXfailOnlyWithTheRecordedFailures) {
+  const Counterexample k = open_case({"homeomorphic"});
+  EXPECT_EQ(judge_replay(k, outcome_failing({"homeomorphic"}), "k.case.json").verdict, "xfail");
+  const ReplayResult more = judge_replay(k, outcome_failing({"homeomorphic", "t1-t2"}), "k.case.json");
+  EXPECT_EQ(more.verdict, "fail");
+  EXPECT_FALSE(more.as_expected);
+  EXPECT_NE(more.summary.find("NEW FAILURE on an open case: t1-t2"), std::string::npos) << more.summary;
+  const ReplayResult fewer = judge_replay(open_case({"homeomorphic", "t1-t2"}), outcome_failing({"homeomorphic"}), "k.case.json");
+  EXPECT_EQ(fewer.verdict, "fail");
+  EXPECT_NE(fewer.summary.find("t1-t2 now hold"), std::string::npos) << fewer.summary;
+}
+
+TEST(Counterexample, ReplayOfAFixedCaseFailsOnAnyFailure) {
+  Counterexample k = open_case({"homeomorphic"});
+  k.status = "fixed";
+  EXPECT_EQ(judge_replay(k, outcome_failing({}), "k.case.json").verdict, "pass");
+  EXPECT_EQ(judge_replay(k, outcome_failing({"deterministic"}), "k.case.json").verdict, "fail");
+}
+
+TEST(Counterexample, ReplayThatCannotBeJudgedIsUndecidedNeverAPass) {
+  Counterexample k = open_case({"homeomorphic"});
+  k.status = "fixed";
+  FuzzOutcome o;
+  o.undecided.push_back({"homeomorphic", "tbp undecided"});
+  const ReplayResult r = judge_replay(k, o, "k.case.json");
+  EXPECT_EQ(r.verdict, "undecided");
+  EXPECT_FALSE(r.as_expected);
+  EXPECT_FALSE(r.property_holds);
 }
 
 TEST(Counterexample, FixedCaseThatFailsAgainIsARegression) {
