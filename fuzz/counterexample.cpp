@@ -166,24 +166,28 @@ ReplayResult judge_replay(const Counterexample& k, const FuzzOutcome& outcome, c
   ReplayResult r;
   r.property_holds = !outcome.fails(k.property) && !outcome.undecided_on(k.property);
   const std::vector<std::string> failing = outcome.failing_properties();
-  const std::vector<std::string> expected = k.status == "open" ? k.failing : std::vector<std::string>{};
+  // Open: the recorded set. Fixed: the recorded set without the property that was fixed
+  // (other recorded failures are known ones, kept in "failures").
+  std::vector<std::string> expected = k.failing;
+  if (k.status == "fixed") expected.erase(std::remove(expected.begin(), expected.end(), k.property), expected.end());
   const auto added = minus(failing, expected), gone = minus(expected, failing);
-  std::string found;
+  std::string found;  // the first message of the kept property, else of the first failure
   for (const auto& f : outcome.failures)
-    if (f.property == k.property) found = f.message;
+    if (f.property == k.property || found.empty()) found = f.property + ": " + f.message;
   std::string undecided;
   for (const auto& u : outcome.undecided) undecided += (undecided.empty() ? "" : "; ") + u.property + ": " + u.message;
   if (added.empty() && gone.empty() && undecided.empty()) {
-    r.verdict = k.status == "open" ? "xfail" : "pass";
-    r.summary = k.status == "open" ? "XFAIL (open): " + joined(failing) + " fail as recorded: " + found
-                                   : k.property + " holds (fixed), and every other property";
+    r.verdict = expected.empty() ? "pass" : "xfail";
+    r.summary = expected.empty() ? k.property + " holds (fixed), and every other property"
+                                 : "XFAIL (" + k.status + "): " + joined(failing) + " fail as recorded: " + found;
   } else if (added.empty() && !undecided.empty()) {
     r.verdict = "undecided";
     r.summary = "UNDECIDED: " + undecided;
   } else {
     r.verdict = "fail";
     if (k.status == "fixed")
-      r.summary = "REGRESSION: " + joined(failing) + " fail again on " + k.psc_path + ": " + found;
+      r.summary = "REGRESSION: " + joined(added) + " fail on " + k.psc_path + " (fixed; recorded as failing: " +
+                  joined(expected) + "): " + found;
     else if (!added.empty())
       r.summary = "NEW FAILURE on an open case: " + joined(added) + " (recorded: " + joined(expected) + ")";
     else

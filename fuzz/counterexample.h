@@ -17,7 +17,8 @@ struct Counterexample {
   std::string property;       // the property that failed
   std::string message;        // its first finding when it was kept
   // Every property that failed when it was kept (sorted; holds `property`):
-  // a replay of an open case must fail exactly these.
+  // a replay of an open case must fail exactly these, of a fixed one exactly
+  // these but `property` (known failures recorded beside the fixed one).
   std::vector<std::string> failing;
   FuzzOptions options;        // lambda sequence and budgets it was judged with
   // "open": the property still fails (the replay expects the failure);
@@ -49,8 +50,9 @@ bool add_to_manifest(const std::string& case_json_path, const std::string& manif
 
 struct ReplayResult {
   bool property_holds = false;
-  // "pass" (fixed: every property holds), "xfail" (open: exactly the
-  // recorded properties fail), "undecided" (a property the verdict rests on
+  // "pass" (fixed: every property holds), "xfail" (exactly the recorded
+  // properties fail: all of them when open, all but the fixed one when
+  // fixed), "undecided" (a property the verdict rests on
   // could not be judged) or "fail" (anything else: a new failure, a recorded
   // one that now holds, or a fixed case failing again).
   std::string verdict;

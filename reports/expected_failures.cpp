@@ -16,11 +16,15 @@ ExpectedFailure expected_failure(const CorpusCase& c, const ParamSet& p, const s
     return out;
   const std::string case_json = input_path.substr(0, input_path.size() - suffix.size()) + ".case.json";
   const nlohmann::json k = read_json_file(case_json);
-  if (k.is_null() || k.value("status", "") != "open") return out;
+  if (k.is_null()) return out;
   double finest = p.lambda_rel;
   for (const ParamSet& q : c.params) finest = std::min(finest, q.lambda_rel);
-  std::vector<std::string> properties = {k.value("property", "")};
-  for (const auto& f : k.value("failures", nlohmann::json::array())) properties.push_back(f.value("property", ""));
+  // Open: every recorded failure. Fixed: the recorded ones beside the fixed property.
+  const bool open = k.value("status", "") == "open";
+  std::vector<std::string> properties;
+  if (open) properties.push_back(k.value("property", ""));
+  for (const auto& f : k.value("failures", nlohmann::json::array()))
+    if (open || f.value("property", "") != k.value("property", "")) properties.push_back(f.value("property", ""));
   for (const std::string& property : properties) {
     if ((property == "homeomorphic" || property == "tbp-implies-homeomorphic") && p.lambda_rel == finest)
       out.checks.insert(out.checks.end(), {"topology", "tbp"});

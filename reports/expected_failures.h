@@ -1,7 +1,8 @@
 // Expected failures of the report (verdict "xfail"): a kept fuzz
-// counterexample whose .case.json (beside its .psc.json) says "status":
-// "open" is expected to fail the checks its recorded properties rest on,
-// and only those.
+// counterexample (its .case.json beside its .psc.json) is expected to fail
+// the checks its recorded properties rest on, and only those: every recorded
+// property while "status" is "open", the ones recorded beside the fixed
+// property once it is "fixed".
 #pragma once
 
 #include <string>

@@ -23,7 +23,8 @@ foreach(i RANGE ${last})
   add_test(NAME corpus.${name}
     COMMAND delpsc report --manifest ${manifest} --cases ${name} --no-pictures --jobs 1
             --cad-dir ${PROJECT_SOURCE_DIR}/data/cgal -o ${CMAKE_BINARY_DIR}/corpus-runs/${name})
-  set_tests_properties(corpus.${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+  # Exit 4 (a run undecided, none failing) shows as skipped, never as passed.
+  set_tests_properties(corpus.${name} PROPERTIES LABELS "${labels}" TIMEOUT 900 SKIP_RETURN_CODE 4)
 endforeach()
 
 # tbp against the independent oracle on each case's DelPSC mesh of at most

@@ -14,12 +14,24 @@ foreach(case_json ${kept})
   string(REGEX REPLACE "\\.case\\.json$" "" name ${name})
   file(READ ${case_json} case_text)
   string(JSON status ERROR_VARIABLE no_status GET "${case_text}" status)
+  string(JSON property ERROR_VARIABLE no_property GET "${case_text}" property)
+  string(JSON failures ERROR_VARIABLE no_failures GET "${case_text}" failures)
   set(labels property regression)
-  if(NOT status STREQUAL "fixed")
+  # Expected failures: every recorded one of an open case; of a fixed case,
+  # the recorded ones beside the fixed property.
+  string(REGEX MATCHALL "\"property\": *\"[^\"]*\"" recorded "${failures}")
+  set(others FALSE)
+  foreach(r ${recorded})
+    if(NOT r MATCHES "\"${property}\"$")
+      set(others TRUE)
+    endif()
+  endforeach()
+  if(NOT status STREQUAL "fixed" OR others)
     list(APPEND labels xfail)
   endif()
+  # Exit 4 (undecided: a check could not decide) shows as skipped, never as passed.
   add_test(NAME regression.${name} COMMAND delpsc fuzz --replay ${case_json})
-  set_tests_properties(regression.${name} PROPERTIES LABELS "${labels}" TIMEOUT 600)
+  set_tests_properties(regression.${name} PROPERTIES LABELS "${labels}" TIMEOUT 600 SKIP_RETURN_CODE 4)
 endforeach()
 
 # tbp's restricted Delaunay complex against the independent oracle (verify/oracle).

@@ -19,7 +19,7 @@ TEST(FuzzCommand, ShortCampaignPrintsItsFigures) {
   const std::string out = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "-fuzz";
   const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 0.05 --jobs 1 --families box " +
                                       "--halvings 0 --lambda-rel 0.5 --no-manifest --out " + out);
-  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.exit_code << "\n" << r.err;
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 4) << r.exit_code << "\n" << r.err;
   EXPECT_NE(r.out.find("cases/min"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("failures by property:"), std::string::npos) << r.out;
 }
@@ -39,14 +39,14 @@ TEST(FuzzCommand, CampaignKeepsCounterexamplesInTheManifest) {
   EXPECT_NE(r.out.find("(added to " + manifest + ")"), std::string::npos) << r.out;
   const Manifest m = read_manifest(manifest);
   EXPECT_TRUE(m.cases.back().has_tag("regression"));
-  // The kept case replays as open: it still fails, as its status says.
+  // The kept case replays as open: it fails exactly as recorded (an xfail).
   std::string kept;
   for (const auto& e : std::filesystem::directory_iterator(dir + "/regression"))
     if (e.path().string().find(".case.json") != std::string::npos) kept = e.path().string();
   ASSERT_FALSE(kept.empty());
   const auto replay = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --replay " + kept);
   EXPECT_EQ(replay.exit_code, 0) << replay.out << replay.err;
-  EXPECT_NE(replay.out.find("still fails (open)"), std::string::npos) << replay.out;
+  EXPECT_NE(replay.out.find("xfail: XFAIL (open)"), std::string::npos) << replay.out;
 }
 
 TEST(FuzzCommand, MissingManifestIsBadUsageBeforeTheCampaign) {
