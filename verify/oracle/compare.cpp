@@ -72,6 +72,37 @@ OracleComparison compare_with_oracle(const OracleComplex& oracle, const Stratifi
   return cmp;
 }
 
+namespace {
+
+// t oriented like the input triangle of patch p whose centroid is nearest
+// its own (exact sign of the normals' dot product), as the output contract
+// (README) asks a mesher to write it.
+std::array<int, 3> oriented_like_patch(const Psc& psc, int p, const std::vector<Point3>& points, std::array<int, 3> t) {
+  const auto centroid = [](const Point3& a, const Point3& b, const Point3& c) {
+    return Point3{(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3};
+  };
+  const Point3 g = centroid(points[t[0]], points[t[1]], points[t[2]]);
+  const auto& V = psc.vertices;
+  const std::array<int, 3>* best = nullptr;
+  double best_d = 0;
+  for (const auto& in : psc.patches[p].triangles) {
+    const Point3 h = centroid(V[in[0]], V[in[1]], V[in[2]]);
+    const double d = (g[0] - h[0]) * (g[0] - h[0]) + (g[1] - h[1]) * (g[1] - h[1]) + (g[2] - h[2]) * (g[2] - h[2]);
+    if (!best || d < best_d) best = &in, best_d = d;
+  }
+  if (!best) return t;
+  using namespace oracle;
+  Scale scale;
+  for (const Point3* q : {&points[t[0]], &points[t[1]], &points[t[2]], &V[(*best)[0]], &V[(*best)[1]], &V[(*best)[2]]})
+    for (double x : *q) scale.cover_coordinate(x);
+  const ZVec a = scale.point(points[t[0]]), b = scale.point(points[t[1]]), c = scale.point(points[t[2]]);
+  const ZVec d = scale.point(V[(*best)[0]]), e = scale.point(V[(*best)[1]]), f = scale.point(V[(*best)[2]]);
+  if (sgn(dot(cross(b - a, c - a), cross(e - d, f - d))) < 0) std::swap(t[1], t[2]);
+  return t;
+}
+
+}  // namespace
+
 StratifiedMesh oracle_restricted_mesh(const Psc& psc, const std::vector<Point3>& points,
                                       const std::vector<double>& radii, double tolerance_rel) {
   const OracleComplex o = restricted_delaunay_oracle(psc, points, radii);
@@ -99,7 +130,8 @@ StratifiedMesh oracle_restricted_mesh(const Psc& psc, const std::vector<Point3>&
   for (size_t c = 0; c < o.curve_edges.size(); ++c)
     for (const auto& e : o.curve_edges[c]) mesh.edges.push_back({e, static_cast<int>(c)});
   for (size_t p = 0; p < o.patch_triangles.size(); ++p)
-    for (const auto& t : o.patch_triangles[p]) mesh.triangles.push_back({t, static_cast<int>(p)});
+    for (const auto& t : o.patch_triangles[p])
+      mesh.triangles.push_back({oriented_like_patch(psc, static_cast<int>(p), points, t), static_cast<int>(p)});
   for (size_t v = 0; v < o.volume_tets.size(); ++v)
     for (auto t : o.volume_tets[v]) {
       // Positively oriented (exactly), as a mesher writes them.
