@@ -1,11 +1,16 @@
-// `delpsc mesh IN -o OUT(.vtu|.mesh) [--lambda L | --lambda-rel R] [--rho RHO]
+// `delpsc mesh IN [-o OUT(.vtu|.mesh)] [--lambda L | --lambda-rel R] [--rho RHO]
 //  [--surface-only] [--max-vertices N] [--time-limit S] [--report OUT.json] [--quiet]`
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/mesh_progress.h"
 #include "harness/peak_memory.h"
 #include "mesher/delpsc_mesher.h"
 #include "psc/atomic_file.h"
@@ -25,25 +30,35 @@ struct MeshArgs {
   ImportOptions import;
 };
 
+// No -o: the input's name with .vtu, in the input's folder.
+std::string default_mesh_output(const std::string& input) {
+  const std::filesystem::path in(input);
+  std::string stem = in.filename().string();
+  for (const char* ext : {".psc.json", ".json", ".off", ".obj", ".stl", ".ply"})
+    if (stem.size() > std::strlen(ext) && stem.compare(stem.size() - std::strlen(ext), std::string::npos, ext) == 0) {
+      stem.resize(stem.size() - std::strlen(ext));
+      break;
+    }
+  return (in.parent_path() / (stem + ".vtu")).string();
+}
+
 int run_mesh(MeshArgs& args) {
+  const bool output_named = !args.output.empty();
+  if (!output_named) args.output = default_mesh_output(args.input);
   mesh_format_from_path(args.output);  // a bad extension fails before meshing
   const Psc psc = load_psc(args.input, args.import);
   MeshParameters params = args.params;
   if (args.lambda > 0) params.criteria.lambda = args.lambda;
   params.exude = !args.no_exude;
-  bool progress_shown = false;
-  if (!args.quiet)
-    params.progress = [&progress_shown](const MeshProgress& p) {
-      if (p.seconds < 1.0) return;
-      std::fprintf(stderr, "\rdelpsc mesh: %-8s %9ld vertices  %6.1f s  %8.0f vertices/s", p.phase.c_str(),
-                   p.vertices, p.seconds, p.seconds > 0 ? p.vertices / p.seconds : 0.0);
-      progress_shown = true;
-    };
+  const double lambda = params.criteria.lambda > 0 ? params.criteria.lambda
+                                                   : params.criteria.lambda_rel * bounding_box(psc.vertices).diagonal();
+  MeshProgressLine line(stderr, isatty(fileno(stderr)) != 0, expected_vertices(psc, lambda, params.surface_only));
+  if (!args.quiet) params.progress = [&line](const MeshProgress& p) { line.update(p); };
   // The process's peak before meshing (executable, libraries, the input):
   // the bench takes it off to show the meshing's own memory per vertex.
   const long start_kb = peak_rss_kb();
   const MeshResult result = mesh_psc(psc, params);
-  if (progress_shown) std::fprintf(stderr, "\n");
+  line.finish();
   // The report (and its peak memory) before writing: the figures are the
   // meshing's, as the peers' are, not the file writer's.
   nlohmann::json report = mesh_report_json(psc, params, result);
@@ -55,7 +70,8 @@ int run_mesh(MeshArgs& args) {
     std::cout << args.input << ": " << c["points"] << " points (" << c["weighted_points"] << " weighted), "
               << c["edges"] << " curve edges, " << c["triangles"] << " triangles, " << c["tetrahedra"]
               << " tetrahedra; lambda " << result.stats.lambda << ", " << report["seconds"]["total"]
-              << " s\n  wrote " << args.output << (args.report.empty() ? "" : " and " + args.report) << "\n";
+              << " s\n  wrote " << args.output << (output_named ? "" : " (no -o: next to the input)")
+              << (args.report.empty() ? "" : " and " + args.report) << "\n";
   }
   if (result.status != MeshStatus::Ok) {
     std::cerr << "delpsc mesh: budget exhausted: " << result.message << " (the mesh reached so far was written)\n";
@@ -72,7 +88,8 @@ void add_mesh_command(CLI::App& app, Action& action) {
                                              "restricted Delaunay complex");
   sub->add_option("input", args->input, "the PSC (.psc.json) or a surface to import (.off, .obj, .stl, .ply)")
       ->required();
-  sub->add_option("-o,--output", args->output, "output mesh (.vtu with weights, or Medit .mesh)")->required();
+  sub->add_option("-o,--output", args->output,
+                  "output mesh (.vtu with weights, or Medit .mesh); default: the input's name with .vtu, next to it");
   auto* lam = sub->add_option("--lambda", args->lambda, "size bound lambda, in the input's units")
                   ->check(CLI::PositiveNumber);
   sub->add_option("--lambda-rel", args->params.criteria.lambda_rel, "size bound as a fraction of the bounding-box diagonal")

@@ -1,0 +1,58 @@
+#include "cli/mesh_progress.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace delpsc::cli {
+
+double expected_vertices(const Psc& psc, double lambda, bool surface_only) {
+  double area = 0;
+  for (const auto& patch : psc.patches)
+    for (const auto& t : patch.triangles) {
+      const Point3& a = psc.vertices[t[0]];
+      const Point3& b = psc.vertices[t[1]];
+      const Point3& c = psc.vertices[t[2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    }
+  const double triangles = 1.45 * area / (lambda * lambda);
+  // Without tetrahedra only the surface's vertices: about half its triangles.
+  return triangles * (surface_only ? 0.5 : 0.6);
+}
+
+MeshProgressLine::MeshProgressLine(std::FILE* out, bool terminal, double expected_vertices)
+    : out_(out), terminal_(terminal), expected_(expected_vertices) {}
+
+std::string MeshProgressLine::describe(const MeshProgress& p) const {
+  const double rate = p.seconds > 0 ? p.vertices / p.seconds : 0;
+  char buf[160];
+  int n = std::snprintf(buf, sizeof buf, "delpsc mesh: %-10s %8ld vertices %6.1f s %7.0f/s", p.phase.c_str(),
+                        p.vertices, p.seconds, rate);
+  if (rate > 0 && expected_ > p.vertices && n > 0 && n < static_cast<int>(sizeof buf))
+    std::snprintf(buf + n, sizeof buf - n, "  ~%.0f s left", (expected_ - p.vertices) / rate);
+  else if (n > 0 && n < static_cast<int>(sizeof buf))
+    std::snprintf(buf + n, sizeof buf - n, "  finishing");
+  return buf;
+}
+
+void MeshProgressLine::update(const MeshProgress& p) {
+  if (terminal_) {
+    if (p.seconds < 1.0) return;  // short runs draw nothing
+    std::fprintf(out_, "\r%-79s", describe(p).c_str());
+    std::fflush(out_);
+    shown_ = true;
+    return;
+  }
+  if (p.phase == last_phase_) return;
+  last_phase_ = p.phase;
+  std::fprintf(out_, "%s\n", describe(p).c_str());
+  shown_ = true;
+}
+
+void MeshProgressLine::finish() {
+  if (terminal_ && shown_) std::fprintf(out_, "\n");
+}
+
+}  // namespace delpsc::cli
