@@ -8,7 +8,7 @@ namespace {
 
 constexpr const char* kExitCodes =
     "Exit codes: 0 success; 1 a check failed or a run did not converge; "
-    "2 bad input or usage; 3 internal error.";
+    "2 bad input or usage; 3 internal error; 4 undecided (a check could not decide: never a pass).";
 
 }  // namespace
 

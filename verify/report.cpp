@@ -37,28 +37,79 @@ nlohmann::json report_to_json(const VerifyReport& report) {
   return j;
 }
 
+namespace {
+
+constexpr int kTableWidth = 100;  // columns of a table line
+constexpr int kFiguresColumn = 39;  // where the figures start (after check, status, findings, seconds)
+
+// The figures "name=value, ..." wrapped so no line passes kTableWidth; every
+// continuation line is indented to the figures column.
+std::string wrapped_figures(const CheckResult& c) {
+  std::ostringstream out;
+  int column = kFiguresColumn;
+  bool first = true;
+  for (const auto& [k, v] : c.figures) {
+    std::ostringstream item;
+    item << k << "=" << std::setprecision(4) << v;
+    const std::string text = item.str() + ",";
+    if (!first && column + 1 + static_cast<int>(text.size()) > kTableWidth) {
+      out << "\n" << std::string(kFiguresColumn, ' ');
+      column = kFiguresColumn;
+    } else if (!first) {
+      out << " ";
+      ++column;
+    }
+    out << text;
+    column += static_cast<int>(text.size());
+    first = false;
+  }
+  std::string s = out.str();
+  if (!s.empty()) s.pop_back();  // the last comma
+  return s;
+}
+
+// text after `lead` spaces, broken at spaces into lines of at most
+// kTableWidth columns, each continuation indented by `indent` spaces (a word
+// longer than a line stays whole).
+std::string wrapped(const std::string& text, int lead = 2, int indent = 4) {
+  std::istringstream words(text);
+  std::ostringstream out;
+  out << std::string(lead, ' ');
+  std::string word;
+  int column = lead;
+  while (words >> word) {
+    const int len = static_cast<int>(word.size());
+    if (column > indent && column + 1 + len > kTableWidth) {
+      out << "\n" << std::string(indent, ' ');
+      column = indent;
+    } else if (column > lead) {
+      out << " ";
+      ++column;
+    }
+    out << word;
+    column += len;
+  }
+  return out.str() + "\n";
+}
+
+}  // namespace
+
 std::string report_to_table(const VerifyReport& report, int findings_per_check) {
   std::ostringstream s;
-  for (const auto& n : report.notes) s << "note: " << n << "\n";
+  for (const auto& n : report.notes) s << wrapped("note: " + n, 0);
   s << std::left << std::setw(10) << "check" << std::setw(10) << "status" << std::setw(10) << "findings" << std::setw(9)
     << "seconds" << "figures\n";
   for (const auto& c : report.checks) {
     s << std::left << std::setw(10) << c.name << std::setw(10) << check_status_name(c.status) << std::setw(10)
-      << c.total_findings << std::setw(9) << std::setprecision(3) << c.seconds;
-    bool first = true;
-    for (const auto& [k, v] : c.figures) {
-      s << (first ? "" : ", ") << k << "=" << std::setprecision(4) << v;
-      first = false;
-    }
-    s << "\n";
+      << c.total_findings << std::setw(9) << std::setprecision(3) << c.seconds << wrapped_figures(c) << "\n";
   }
   for (const auto& c : report.checks) {
-    for (const auto& n : c.notes) s << "  " << c.name << " note: " << n << "\n";
-    for (const auto& n : c.undecided_reasons) s << "  " << c.name << " undecided: " << n << "\n";
+    for (const auto& n : c.notes) s << wrapped(c.name + " note: " + n);
+    for (const auto& n : c.undecided_reasons) s << wrapped(c.name + " undecided: " + n);
     int shown = 0;
     for (const auto& f : c.findings) {
       if (shown++ >= findings_per_check) break;
-      s << "  " << c.name << ": [" << f.kind << "] " << f.element << ": " << f.message << "\n";
+      s << wrapped(c.name + ": [" + f.kind + "] " + f.element + ": " + f.message);
     }
     if (c.total_findings > shown) s << "  " << c.name << ": ... " << (c.total_findings - shown) << " more\n";
   }
