@@ -1,22 +1,14 @@
 #include "cli/mesh_progress.h"
 
-#include <algorithm>
-#include <cmath>
+#include "psc/geometry.h"
 
 namespace delpsc::cli {
 
 double expected_vertices(const Psc& psc, double lambda, bool surface_only) {
   double area = 0;
   for (const auto& patch : psc.patches)
-    for (const auto& t : patch.triangles) {
-      const Point3& a = psc.vertices[t[0]];
-      const Point3& b = psc.vertices[t[1]];
-      const Point3& c = psc.vertices[t[2]];
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    }
+    for (const auto& t : patch.triangles)
+      area += triangle_area(psc.vertices[t[0]], psc.vertices[t[1]], psc.vertices[t[2]]);
   const double triangles = 1.45 * area / (lambda * lambda);
   // Without tetrahedra only the surface's vertices: about half its triangles.
   return triangles * (surface_only ? 0.5 : 0.6);

@@ -1,5 +1,7 @@
 #include "psc/validate.h"
 
+#include "psc/geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -34,13 +36,6 @@ class Collector {
   const ValidationOptions& options_;
   ValidationResult& result_;
 };
-
-double triangle_area(const Point3& a, const Point3& b, const Point3& c) {
-  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-}
 
 // Indices in range everywhere; returns false when any is not, so that the
 // geometric rules (which read coordinates by index) are skipped.

@@ -105,8 +105,11 @@ TEST(ExactDecisions, ItsMirrorImageIsInverted) {
   const auto r = judge(s.c);
   const CheckResult& man = *r.find("manifold");
   ASSERT_EQ(man.count("inverted-tet"), 1) << describe(man);
-  for (const auto& f : man.findings)
-    if (f.kind == "inverted-tet") EXPECT_EQ(f.simplex, std::vector<int>(v.begin(), v.end()));
+  for (const auto& f : man.findings) {
+    if (f.kind == "inverted-tet") {
+      EXPECT_EQ(f.simplex, std::vector<int>(v.begin(), v.end()));
+    }
+  }
   EXPECT_EQ(man.count("inconsistent-orientation"), 4) << describe(man);
 }
 
