@@ -31,7 +31,7 @@ void add_bench_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--rho", options->rho, "radius-edge bound for every tool")->capture_default_str();
   sub->add_option("--repeats", options->repeats, "runs per measurement (medians)")->capture_default_str()->check(CLI::Range(1, 50));
-  sub->add_option("--tools", options->tools, "delpsc, tetgen, tetgen-surface, cgal, cgal-sized")->delimiter(',')->capture_default_str();
+  sub->add_option("--tools", options->tools, bench_tool_list())->delimiter(',')->capture_default_str();
   sub->add_option("--time-limit", options->time_limit_s, "seconds per run")->capture_default_str();
   sub->add_option("--cad-dir", options->cad_dir, "the extracted libcgal-demo models")->capture_default_str();
   auto* no_verify = sub->add_flag("--no-verify", "skip the checkers");

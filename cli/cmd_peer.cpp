@@ -57,12 +57,14 @@ int run_peer(const PeerArgs& args) {
     lambda = size_bound(args, psc.vertices);
     if (args.tool == "tetgen") run = run_tetgen_on_psc(psc, tetgen_options(args, lambda));
     else if (args.tool == "cgal") run = run_cgal_mesh3(psc, CgalMesh3Options::matched(lambda, args.rho, args.angle));
+    else if (args.tool == "cgal-opt") run = run_cgal_mesh3(psc, CgalMesh3Options::optimised(lambda, args.rho, args.angle));
     else run = run_cgal_mesh3(psc, CgalMesh3Options::sized(lambda, args.rho, args.angle));
   }
   const nlohmann::json report = {{"tool", run.tool},       {"command", run.command},
                                  {"status", run.ok ? "ok" : "failed"}, {"message", run.message},
                                  {"lambda", lambda},        {"rho", args.rho},
                                  {"seconds", run.seconds},  {"seconds_setup", run.seconds_setup},
+                                 {"seconds_optimise", run.seconds_optimise},
                                  {"peak_rss_kb", run.peak_rss_kb}, {"peak_rss_start_kb", run.peak_rss_start_kb},
                                  {"counts", mesh_summary(run.mesh)}};
   if (!args.report.empty()) write_text_atomically(args.report, report.dump(1) + "\n");
@@ -86,9 +88,9 @@ void add_peer_command(CLI::App& app, Action& action) {
   sub->add_option("tool", args->tool,
                   "tetgen; tetgen-surface (TetGen -pY keeping the triangles of a mesh); cgal (Mesh_3: facet size lambda, "
                   "edge size 0.7 lambda, facet angle 25, facet distance lambda/10, radius-edge rho, no cell size, as "
-                  "DelPSC); cgal-sized (cgal plus cell size lambda)")
+                  "DelPSC); cgal-opt (cgal plus CGAL's perturb and exude); cgal-sized (cgal plus cell size lambda)")
       ->required()
-      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-sized", "tetgen-surface"}));
+      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface"}));
   sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface")
       ->required();
   sub->add_option("-o,--output", args->output, "output mesh (.vtu or .mesh)")->required();

@@ -14,7 +14,9 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/exude_mesh_3.h>
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/perturb_mesh_3.h>
 
 #include "harness/peak_memory.h"
 
@@ -56,14 +58,21 @@ CgalMesh3Options CgalMesh3Options::sized(double lambda, double rho0, double angl
   return o;
 }
 
+CgalMesh3Options CgalMesh3Options::optimised(double lambda, double rho0, double angle_deg) {
+  CgalMesh3Options o = matched(lambda, rho0, angle_deg);
+  o.optimise = true;
+  return o;
+}
+
 PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options) {
   PeerRun run;
-  run.tool = "cgal-mesh3";
+  run.tool = options.optimise ? "cgal-mesh3-opt" : "cgal-mesh3";
   std::ostringstream cmd;
   cmd << "make_mesh_3 features=" << options.feature_angle_deg << "deg edge_size=" << options.edge_size
       << " facet_size=" << options.facet_size << " facet_distance=" << options.facet_distance
       << " facet_angle=" << options.facet_angle << " cell_size=" << options.cell_size
-      << " cell_radius_edge_ratio=" << options.cell_radius_edge;
+      << " cell_radius_edge_ratio=" << options.cell_radius_edge
+      << (options.optimise ? " perturb exude" : " no_perturb no_exude");
   run.command = cmd.str();
   if (psc.volumes.size() != 1) {
     run.message = "CGAL Mesh_3's polyhedral domain needs one closed volume; this PSC has " +
@@ -104,6 +113,13 @@ PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options) {
                     params::facet_size = options.facet_size, params::facet_distance = options.facet_distance,
                     params::cell_radius_edge_ratio = options.cell_radius_edge, params::cell_size = options.cell_size);
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
+  if (options.optimise) {
+    // Timed apart from refinement; the same calls make_mesh_3's defaults make.
+    const auto refined = std::chrono::steady_clock::now();
+    CGAL::perturb_mesh_3(c3t3, domain, params::time_limit = 0, params::sliver_bound = 0);
+    CGAL::exude_mesh_3(c3t3, params::time_limit = 0, params::sliver_bound = 0);
+    run.seconds_optimise = std::chrono::duration<double>(std::chrono::steady_clock::now() - refined).count();
+  }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.peak_rss_kb = peak_rss_kb();
 

@@ -16,6 +16,9 @@ struct CgalMesh3Options {
   double facet_angle = 25;        // degrees (0: none)
   double cell_size = 0.1;         // circumradius bound of tetrahedra (0: none)
   double cell_radius_edge = 2.0;  // radius-edge ratio bound (rho0)
+  // CGAL's own sliver removal after refinement, as make_mesh_3 does by
+  // default: perturb_mesh_3 then exude_mesh_3, no time limit, no bound.
+  bool optimise = false;
   // CGAL's counterpart of DelPSC(D, lambda, rho0): facet_size = lambda (both
   // bound the radius of surface Delaunay balls, DelPSC's size(t, sigma));
   // edge_size = kDelpscCurveEdge * lambda, the longest curve edge DelPSC's
@@ -28,6 +31,9 @@ struct CgalMesh3Options {
   // matched() plus cell_size = lambda: many more (cheap) interior vertices
   // than DelPSC's radius-edge-only Mesh3Complex ever makes.
   static CgalMesh3Options sized(double lambda, double rho0, double angle_deg = 60);
+  // matched() plus CGAL's perturbation and exudation: the best minimum
+  // dihedral angle CGAL offers at the same refinement criteria.
+  static CgalMesh3Options optimised(double lambda, double rho0, double angle_deg = 60);
 };
 
 // DelPSC's longest curve edge at size bound lambda, in units of lambda.

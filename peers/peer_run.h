@@ -16,6 +16,7 @@ struct PeerRun {
   std::string message;   // why not ok ("timed out after 60 s", TetGen's words, ...)
   double seconds = 0;    // wall clock of the meshing itself
   double seconds_setup = 0;  // of which: building the tool's domain (CGAL: AABB tree, detect_features)
+  double seconds_optimise = 0;  // of which: sliver removal after refinement (CGAL's perturb and exude)
   long peak_rss_kb = 0;
   long peak_rss_start_kb = 0;  // the process's peak when meshing began (0: unknown)
   // labels_trusted = false and has_weights = false: the checkers assign

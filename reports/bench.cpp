@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "harness/child_process.h"
@@ -63,17 +64,21 @@ void tool_figures(const json& report, const ChildResult& child, double& seconds,
   if (report.contains("peak_memory_mib")) peak_kb = report["peak_memory_mib"].get<double>() * 1024;
 }
 
-// Quality figures of one output, from the checker's quality details.
+// Quality figures of one output, from the checker's quality figures and
+// details: what a meshing person looks at first.
 json quality_of(const json& verify, double rho) {
   json q = json::object();
   if (verify.is_null() || !verify.contains("checks")) return q;
   for (const json& check : verify["checks"]) {
-    if (check.value("name", "") != "quality" || !check.contains("details")) continue;
-    const json& d = check["details"];
-    if (d.contains("dihedral_deg") && d["dihedral_deg"].contains("min")) q["min_dihedral_deg"] = d["dihedral_deg"]["min"];
-    if (d.contains("radius_edge") && d["radius_edge"].contains("median")) {
-      q["radius_edge_median"] = d["radius_edge"]["median"];
-      q["radius_edge_max"] = d["radius_edge"]["max"];
+    if (check.value("name", "") != "quality") continue;
+    const json figures = check.value("figures", json::object());  // a named copy: items() must not outlive it
+    for (const char* name : {"min_dihedral_deg", "median_dihedral_deg", "share_tets_below_5deg", "share_tets_below_10deg",
+                             "max_radius_edge", "min_triangle_angle_deg"})
+      if (figures.contains(name) && figures[name].is_number()) q[name] = figures[name];
+    for (const auto& [name, value] : figures.items())
+      if (name.find("hausdorff") != std::string::npos) q[name] = value;
+    const json d = check.value("details", json::object());
+    if (d.contains("radius_edge") && d["radius_edge"].contains("histogram")) {
       const json& h = d["radius_edge"]["histogram"];
       const double from = h.value("from", 0.0), to = h.value("to", 5.0);
       const std::vector<long> counts = h.value("counts", std::vector<long>{});
@@ -85,18 +90,47 @@ json quality_of(const json& verify, double rho) {
       }
       if (all > 0) q["fraction_over_rho"] = static_cast<double>(over) / all;
     }
-    const json figures = check.value("figures", json::object());  // a named copy: items() must not outlive it
-    for (const auto& [name, value] : figures.items())
-      if (name.find("hausdorff") != std::string::npos) q[name] = value;
+    if (d.contains("tet_min_dihedral_deg") && d["tet_min_dihedral_deg"].contains("histogram"))
+      q["tet_min_dihedral_histogram"] = d["tet_min_dihedral_deg"]["histogram"];
   }
   return q;
+}
+
+// One plot per (case, lambda): each tool's share of tetrahedra by smallest
+// dihedral angle, in one-degree bins, beside DelPSC's.
+std::string dihedral_plots(const json& rows) {
+  std::map<std::pair<std::string, double>, std::vector<Series>> plots;
+  for (const json& row : rows) {
+    if (row.value("status", "") != "ok" || !row.contains("quality")) continue;
+    const json& q = row["quality"];
+    if (!q.contains("tet_min_dihedral_histogram")) continue;
+    const json& h = q["tet_min_dihedral_histogram"];
+    const std::vector<long> counts = h.value("counts", std::vector<long>{});
+    long all = 0;
+    for (long c : counts) all += c;
+    if (all == 0) continue;
+    Series s;
+    s.name = row.value("tool", "?");
+    const double from = h.value("from", 0.0), to = h.value("to", 90.0);
+    for (size_t i = 0; i < counts.size(); ++i) {
+      s.x.push_back(from + (to - from) * (i + 0.5) / counts.size());
+      s.y.push_back(100.0 * counts[i] / all);
+    }
+    plots[{row.value("case", ""), row.value("lambda_rel", 0.0)}].push_back(s);
+  }
+  std::ostringstream html;
+  for (const auto& [key, series] : plots)
+    html << svg_lines(key.first + " at lambda_rel " + number_text(key.second) + ": smallest dihedral per tet",
+                      "degrees", "% of tets", series, false, false);
+  return html.str();
 }
 
 // How the peers' sizes follow lambda (also in reports/README.md).
 const char* const kCriteriaNote =
     "criteria: delpsc = DelPSC(D, lambda, rho0); cgal = Mesh_3 with facet_size lambda, edge_size 0.7 lambda\n"
     "  (DelPSC's curve spacing), facet_angle 25, facet_distance lambda/10, cell_radius_edge rho0 and no cell size,\n"
-    "  as DelPSC has none; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n"
+    "  as DelPSC has none; cgal-opt = cgal + CGAL's perturb_mesh_3 and exude_mesh_3 (no time limit, no bound),\n"
+    "  its time included; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n"
     "memory: KB/v = peak of the process / vertices; net/v = (peak - peak before meshing) / vertices, without the\n"
     "  executable, its libraries and the input that every tool's process holds alike\n";
 
@@ -120,8 +154,8 @@ json run_bench(const BenchOptions& options) {
   if (options.out_dir.empty()) throw InputError("bench-output", "-o", "the benchmark needs an output folder (-o DIR)");
   if (options.repeats < 1) throw InputError("bench-repeats", "--repeats", "--repeats must be at least 1");
   for (const std::string& t : options.tools)
-    if (t != "delpsc" && t != "tetgen" && t != "tetgen-surface" && t != "cgal" && t != "cgal-sized")
-      throw InputError("bench-tool", t, "unknown tool '" + t + "' (delpsc, tetgen, tetgen-surface, cgal, cgal-sized)");
+    if (std::find(kBenchTools.begin(), kBenchTools.end(), t) == kBenchTools.end())
+      throw InputError("bench-tool", t, "unknown tool '" + t + "' (" + bench_tool_list() + ")");
   const Manifest manifest = read_manifest(options.manifest);
   make_dirs(options.out_dir);
   RunContext ctx;
@@ -251,44 +285,79 @@ json run_bench(const BenchOptions& options) {
   html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>delpsc bench</title></head><body>\n"
        << "<h1>Comparative benchmark</h1>\n"
        << svg_loglog("meshing time against vertices", "vertices", "seconds", series) << "\n<pre>" << bench_table(bench)
-       << "</pre>\n</body></html>\n";
+       << "</pre>\n<h2>Smallest dihedral angle of each tetrahedron</h2>\n" << dihedral_plots(bench["rows"])
+       << "\n</body></html>\n";
   write_text_atomically(options.out_dir + "/bench.html", html.str());
   write_text_atomically(options.out_dir + "/bench.json", bench.dump(1) + "\n");
   return bench;
 }
 
-std::string bench_table(const json& bench) {
-  std::ostringstream t;
+namespace {
+
+// The first columns of both tables: which run a row is; false when the run
+// failed (its status is printed instead of figures).
+bool row_start(std::ostringstream& t, const json& r) {
+  // The lambda as written on the command line (0.015, not the 0.01 a
+  // fixed precision left over from the previous row would print).
+  t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << number_text(r.value("lambda_rel", 0.0))
+    << std::setw(16) << r.value("tool", "") << std::right << std::fixed;
+  if (r.value("status", "") == "ok") return true;
+  t << "  " << r.value("status", "") << "\n";
+  return false;
+}
+
+void speed_table(std::ostringstream& t, const json& bench) {
   t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
     << std::setw(9) << "verts" << std::setw(9) << "tets" << std::setw(9) << "time s" << std::setw(10) << "verts/s"
-    << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "net/v"
-    << std::setw(8) << "mindih" << std::setw(8) << ">rho"
-    << std::setw(9) << "hausd" << std::setw(9) << "t/DelPSC" << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "  checks\n";
+    << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "net/v" << std::setw(9) << "t/DelPSC"
+    << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "\n";
   for (const json& r : bench["rows"]) {
-    // The lambda as written on the command line (0.015, not the 0.01 a
-    // fixed precision left over from the previous row would print).
-    t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << number_text(r.value("lambda_rel", 0.0))
-      << std::setw(16)
-      << r.value("tool", "") << std::right << std::fixed;
-    if (r.value("status", "") != "ok") {
-      t << "  " << r.value("status", "") << "\n";
-      continue;
-    }
-    const json q = r.value("quality", json::object());
+    if (!row_start(t, r)) continue;
     const json ratio = r.value("ratio_vs_delpsc", json::object());
     t << std::setw(9) << r.value("vertices", 0L) << std::setw(9) << r.value("tetrahedra", 0L) << std::setprecision(3)
       << std::setw(9) << r.value("mesh_seconds", 0.0) << std::setprecision(0) << std::setw(10)
-      << r.value("vertices_per_second", 0.0) << std::setprecision(1) << std::setw(9)
-      << r.value("peak_rss_kb", 0.0) / 1024 << std::setprecision(2) << std::setw(8) << r.value("kb_per_vertex", 0.0)
-      << std::setw(8) << r.value("net_kb_per_vertex", NAN) << std::setprecision(1) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(3) << std::setw(8)
-      << q.value("fraction_over_rho", NAN) << std::setprecision(4) << std::setw(9) << q.value("max_hausdorff_rel", NAN)
-      << std::setprecision(2) << std::setw(9) << ratio.value("time", NAN)
-      << std::setw(10) << ratio.value("vertices_per_second", NAN) << std::setw(9) << ratio.value("kb_per_vertex", NAN)
-      << "  ";
+      << r.value("vertices_per_second", 0.0) << std::setprecision(1) << std::setw(9) << r.value("peak_rss_kb", 0.0) / 1024
+      << std::setprecision(2) << std::setw(8) << r.value("kb_per_vertex", 0.0) << std::setw(8)
+      << r.value("net_kb_per_vertex", NAN) << std::setw(9) << ratio.value("time", NAN) << std::setw(10)
+      << ratio.value("vertices_per_second", NAN) << std::setw(9) << ratio.value("kb_per_vertex", NAN) << "\n";
+  }
+}
+
+// Angles in degrees; <5 and <10: percent of tetrahedra whose smallest
+// dihedral angle is below 5 or 10 degrees.
+void quality_table(std::ostringstream& t, const json& bench) {
+  t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
+    << std::setw(8) << "mindih" << std::setw(8) << "meddih" << std::setw(8) << "<5 %" << std::setw(8) << "<10 %"
+    << std::setw(8) << "maxRE" << std::setw(7) << ">rho" << std::setw(8) << "mintri" << std::setw(9) << "hausd"
+    << "  checks\n";
+  for (const json& r : bench["rows"]) {
+    if (!row_start(t, r)) continue;
+    const json q = r.value("quality", json::object());
+    t << std::setprecision(2) << std::setw(8) << q.value("min_dihedral_deg", NAN) << std::setprecision(1) << std::setw(8)
+      << q.value("median_dihedral_deg", NAN) << std::setprecision(2) << std::setw(8)
+      << 100 * q.value("share_tets_below_5deg", NAN) << std::setw(8) << 100 * q.value("share_tets_below_10deg", NAN)
+      << std::setprecision(1) << std::setw(8) << q.value("max_radius_edge", NAN) << std::setprecision(3) << std::setw(7)
+      << q.value("fraction_over_rho", NAN) << std::setprecision(1) << std::setw(8) << q.value("min_triangle_angle_deg", NAN)
+      << std::setprecision(4) << std::setw(9) << q.value("max_hausdorff_rel", NAN) << "  ";
     if (r.contains("verify") && r["verify"].is_object())
       for (const auto& [check, status] : r["verify"].items()) t << check << ":" << status.get<std::string>() << " ";
     t << "\n";
   }
+}
+
+}  // namespace
+
+std::string bench_tool_list() {
+  std::string list;
+  for (const std::string& t : kBenchTools) list += (list.empty() ? "" : ", ") + t;
+  return list;
+}
+
+std::string bench_table(const json& bench) {
+  std::ostringstream t;
+  speed_table(t, bench);
+  t << "\n";
+  quality_table(t, bench);
   if (bench.contains("verify_verdicts") && !bench["verify_verdicts"].empty()) {
     t << "verify verdicts:";
     for (const auto& [verdict, n] : bench["verify_verdicts"].items()) t << " " << n.get<int>() << " " << verdict;

@@ -11,13 +11,17 @@
 
 namespace delpsc {
 
+// The tools the bench runs: DelPSC and the peers of `delpsc peer`.
+inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized"};
+std::string bench_tool_list();  // "delpsc, tetgen, ..."
+
 struct BenchOptions {
   std::string manifest = "corpus/manifest.json";
   std::vector<std::string> cases{"fandisk", "anchor", "part", "paper-wedge"};
   std::vector<double> lambda_rel{0.05};  // several values make a size sweep
   double rho = 2.0;
   int repeats = 3;                       // medians over this many runs
-  std::vector<std::string> tools{"delpsc", "tetgen", "tetgen-surface", "cgal"};
+  std::vector<std::string> tools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt"};
   bool verify = true;                    // run the checkers on every output
   double time_limit_s = 600;             // per child
   std::string out_dir;                   // bench.json, bench.html, the meshes
@@ -29,9 +33,11 @@ struct BenchOptions {
 // returns the figures. Throws InputError for unknown cases or tools.
 nlohmann::json run_bench(const BenchOptions& options);
 
-// The table printed on stdout: one row per (case, lambda, tool) with
-// vertices, tets, time, vertices per second, peak memory, quality, checker
-// verdicts and the ratios against DelPSC.
+// The tables printed on stdout, one row per (case, lambda, tool) in each:
+// speed and memory (vertices, tets, time, vertices per second, peak memory,
+// ratios against DelPSC), then quality (min and median dihedral, share of
+// tets below 5 and 10 degrees, max radius-edge, min triangle angle,
+// Hausdorff distance) with the checkers' verdicts.
 std::string bench_table(const nlohmann::json& bench);
 
 }  // namespace delpsc

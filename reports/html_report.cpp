@@ -1,5 +1,6 @@
 #include "reports/html_report.h"
 
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -65,6 +66,28 @@ std::vector<std::string> check_columns(const json& cases) {
   for (const std::string& n : seen)
     if (std::find(order.begin(), order.end(), n) == order.end()) cols.push_back(n);
   return cols;
+}
+
+// The quality figures a meshing person looks at first, as table cells:
+// min and median dihedral, percent of tets whose smallest dihedral is below
+// 5 and 10 degrees, max radius-edge, min triangle angle.
+std::string quality_cells(const json& c) {
+  const json f = c.contains("checks") && c["checks"].contains("quality")
+                     ? c["checks"]["quality"].value("figures", json::object())
+                     : json::object();
+  std::ostringstream cells;
+  auto cell = [&](const char* name, double scale, int digits) {
+    cells << "<td>";
+    if (f.contains(name) && f[name].is_number()) cells << std::fixed << std::setprecision(digits) << scale * f[name].get<double>();
+    cells << "</td>";
+  };
+  cell("min_dihedral_deg", 1, 2);
+  cell("median_dihedral_deg", 1, 1);
+  cell("share_tets_below_5deg", 100, 2);
+  cell("share_tets_below_10deg", 100, 2);
+  cell("max_radius_edge", 1, 2);
+  cell("min_triangle_angle_deg", 1, 1);
+  return cells.str();
 }
 
 std::string case_page(const json& c) {
@@ -185,7 +208,8 @@ void write_html_report(const json& results, const json& comparison, const std::s
       << esc(str(results["fuzz"], "summary")) << "</pre>\n";
   h << "<table id=\"grid\"><tr><th>case</th><th>params</th><th>verdict</th><th>mesh</th>";
   for (const std::string& col : cols) h << "<th>" << esc(col) << "</th>";
-  h << "<th>points</th><th>tets</th><th>mesh s</th></tr>\n";
+  h << "<th>points</th><th>tets</th><th>mesh s</th><th>min dih</th><th>med dih</th><th>&lt;5&deg;</th><th>&lt;10&deg;</th>"
+       "<th>max RE</th><th>min tri</th></tr>\n";
   for (const json& c : cases) {
     const std::string id = str(c, "id");
     const std::string mesh_outcome = c.contains("mesh") ? str(c["mesh"], "outcome") : "n/a";
@@ -200,7 +224,8 @@ void write_html_report(const json& results, const json& comparison, const std::s
     }
     const json counts = c.value("counts", json::object());
     h << "<td>" << counts.value("points", 0L) << "</td><td>" << counts.value("tetrahedra", 0L) << "</td><td>"
-      << (c.contains("mesh") ? std::to_string(c["mesh"].value("seconds", 0.0)).substr(0, 6) : "") << "</td></tr>\n";
+      << (c.contains("mesh") ? std::to_string(c["mesh"].value("seconds", 0.0)).substr(0, 6) : "") << "</td>"
+      << quality_cells(c) << "</tr>\n";
   }
   h << "</table>\n</body></html>\n";
   write_text_atomically(dir + "/index.html", h.str());

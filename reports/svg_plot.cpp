@@ -66,48 +66,61 @@ std::string svg_histogram(const std::string& title, const std::string& x_label, 
   return s.str();
 }
 
-std::string svg_loglog(const std::string& title, const std::string& x_label, const std::string& y_label,
-                       const std::vector<Series>& series) {
+std::string svg_lines(const std::string& title, const std::string& x_label, const std::string& y_label,
+                      const std::vector<Series>& series, bool log_x, bool log_y) {
+  // Axis values: log10 on a log axis, where non-positive values are left out.
+  auto usable = [&](double x, double y) { return std::isfinite(x) && std::isfinite(y) && (!log_x || x > 0) && (!log_y || y > 0); };
+  auto ax = [&](double x) { return log_x ? std::log10(x) : x; };
+  auto ay = [&](double y) { return log_y ? std::log10(y) : y; };
+  auto shown_x = [&](double v) { return log_x ? std::pow(10, v) : v; };
+  auto shown_y = [&](double v) { return log_y ? std::pow(10, v) : v; };
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const Series& ser : series)
     for (size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i)
-      if (ser.x[i] > 0 && ser.y[i] > 0) {
-        x0 = std::min(x0, std::log10(ser.x[i]));
-        x1 = std::max(x1, std::log10(ser.x[i]));
-        y0 = std::min(y0, std::log10(ser.y[i]));
-        y1 = std::max(y1, std::log10(ser.y[i]));
+      if (usable(ser.x[i], ser.y[i])) {
+        x0 = std::min(x0, ax(ser.x[i]));
+        x1 = std::max(x1, ax(ser.x[i]));
+        y0 = std::min(y0, ay(ser.y[i]));
+        y1 = std::max(y1, ay(ser.y[i]));
       }
   std::ostringstream s;
-  frame(s, title, x_label + " (log)", y_label + " (log)");
+  frame(s, title, x_label + (log_x ? " (log)" : ""), y_label + (log_y ? " (log)" : ""));
   if (!(x0 <= x1)) {
     s << "<text x=\"" << kWidth / 2 << "\" y=\"" << kHeight / 2 << "\" text-anchor=\"middle\">no data</text>\n</svg>\n";
     return s.str();
   }
+  if (!log_y) y0 = std::min(y0, 0.0);  // a linear count or share starts at 0
   if (x1 - x0 < 1e-9) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 < 1e-9) y0 -= 0.5, y1 += 0.5;
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
-  auto px = [&](double x) { return kLeft + plot_w * (std::log10(x) - x0) / (x1 - x0); };
-  auto py = [&](double y) { return kHeight - kBottom - plot_h * (std::log10(y) - y0) / (y1 - y0); };
+  auto px = [&](double x) { return kLeft + plot_w * (ax(x) - x0) / (x1 - x0); };
+  auto py = [&](double y) { return kHeight - kBottom - plot_h * (ay(y) - y0) / (y1 - y0); };
   for (size_t k = 0; k < series.size(); ++k) {
     const Series& ser = series[k];
     const char* color = kColors[k % 6];
     std::ostringstream path;
     for (size_t i = 0; i < ser.x.size() && i < ser.y.size(); ++i) {
-      if (!(ser.x[i] > 0 && ser.y[i] > 0)) continue;
+      if (!usable(ser.x[i], ser.y[i])) continue;
       path << (path.tellp() == 0 ? "M" : " L") << fmt(px(ser.x[i])) << " " << fmt(py(ser.y[i]));
-      s << "<circle cx=\"" << fmt(px(ser.x[i])) << "\" cy=\"" << fmt(py(ser.y[i])) << "\" r=\"3\" fill=\"" << color
-        << "\"><title>" << escape(ser.name) << ": " << fmt(ser.x[i]) << ", " << fmt(ser.y[i]) << "</title></circle>\n";
+      s << "<circle cx=\"" << fmt(px(ser.x[i])) << "\" cy=\"" << fmt(py(ser.y[i])) << "\" r=\"" << (log_x ? 3 : 1.5)
+        << "\" fill=\"" << color << "\"><title>" << escape(ser.name) << ": " << fmt(ser.x[i]) << ", " << fmt(ser.y[i])
+        << "</title></circle>\n";
     }
     s << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color << "\"/>\n"
       << "<text x=\"" << kLeft + 8 << "\" y=\"" << kTop + 12 + 13 * k << "\" fill=\"" << color << "\">"
       << escape(ser.name) << "</text>\n";
   }
-  s << "<text x=\"" << kLeft << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">" << fmt(std::pow(10, x0))
+  s << "<text x=\"" << kLeft << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">" << fmt(shown_x(x0))
     << "</text>\n<text x=\"" << kWidth - kRight << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">"
-    << fmt(std::pow(10, x1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kTop + 4 << "\" text-anchor=\"end\">"
-    << fmt(std::pow(10, y1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kHeight - kBottom
-    << "\" text-anchor=\"end\">" << fmt(std::pow(10, y0)) << "</text>\n</svg>\n";
+    << fmt(shown_x(x1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kTop + 4 << "\" text-anchor=\"end\">"
+    << fmt(shown_y(y1)) << "</text>\n<text x=\"" << kLeft - 4 << "\" y=\"" << kHeight - kBottom
+    << "\" text-anchor=\"end\">" << fmt(shown_y(y0)) << "</text>\n</svg>\n";
   return s.str();
+}
+
+std::string svg_loglog(const std::string& title, const std::string& x_label, const std::string& y_label,
+                       const std::vector<Series>& series) {
+  return svg_lines(title, x_label, y_label, series, true, true);
 }
 
 }  // namespace delpsc

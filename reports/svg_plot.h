@@ -16,6 +16,11 @@ struct Series {
   std::vector<double> x, y;  // same length; points joined in the given order
 };
 
+// A line plot of several series, each in its own colour with a legend;
+// on a log axis non-positive values are left out. A linear y axis starts at 0.
+std::string svg_lines(const std::string& title, const std::string& x_label, const std::string& y_label,
+                      const std::vector<Series>& series, bool log_x, bool log_y);
+
 // A log-log line plot of several series (e.g. time against vertices), each
 // in its own colour with a legend. Non-positive values are left out.
 std::string svg_loglog(const std::string& title, const std::string& x_label, const std::string& y_label,

@@ -56,6 +56,18 @@ struct Stats {
     j["histogram"] = {{"from", lo}, {"to", hi}, {"counts", h}};
     return j;
   }
+  double median() const {
+    if (values.empty()) return std::nan("");
+    std::vector<double> v = values;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  }
+  // The share of values strictly below x (0 when there are none).
+  double share_below(double x) const {
+    if (values.empty()) return 0;
+    return static_cast<double>(std::count_if(values.begin(), values.end(), [x](double v) { return v < x; })) /
+           values.size();
+  }
   double min() const { return values.empty() ? std::nan("") : *std::min_element(values.begin(), values.end()); }
   double max() const { return values.empty() ? std::nan("") : *std::max_element(values.begin(), values.end()); }
 };
@@ -66,7 +78,7 @@ CheckResult check_quality(const VerifyContext& ctx) {
   CheckResult r;
   const auto& m = ctx.mesh;
   const auto& th = ctx.options.quality;
-  Stats radius_edge, dihedral, tri_angle;
+  Stats radius_edge, dihedral, tet_min_dihedral, tri_angle;
 
   for (size_t t = 0; t < m.tets.size(); ++t) {
     if (m.tets[t].volume < 0) continue;
@@ -91,6 +103,7 @@ CheckResult check_quality(const VerifyContext& ctx) {
         dihedral.add(a);
         min_dihedral = std::min(min_dihedral, a);
       }
+    tet_min_dihedral.add(min_dihedral);
     if (th.max_radius_edge > 0 && re > th.max_radius_edge)
       add_finding(r, ctx, "radius-edge-above-threshold", volume_name(m.tets[t].volume), {v.begin(), v.end()},
                   "tetrahedron " + std::to_string(t) + " has radius-edge ratio " + std::to_string(re));
@@ -152,11 +165,17 @@ CheckResult check_quality(const VerifyContext& ctx) {
   r.figures = {{"tets", static_cast<double>(radius_edge.values.size())},
                {"max_radius_edge", radius_edge.max()},
                {"min_dihedral_deg", dihedral.min()},
+               {"median_dihedral_deg", dihedral.median()},
+               {"share_tets_below_5deg", tet_min_dihedral.share_below(5)},
+               {"share_tets_below_10deg", tet_min_dihedral.share_below(10)},
                {"max_dihedral_deg", dihedral.max()},
                {"min_triangle_angle_deg", tri_angle.min()},
                {"max_hausdorff_rel", worst}};
   r.details["radius_edge"] = radius_edge.summary(0, 5, 20);
   r.details["dihedral_deg"] = dihedral.summary(0, 180, 18);
+  // One-degree bins of each tetrahedron's smallest dihedral angle (at most
+  // 70.53, the regular tetrahedron's): the sliver tail a solver cares about.
+  r.details["tet_min_dihedral_deg"] = tet_min_dihedral.summary(0, 90, 90);
   r.details["triangle_angle_deg"] = tri_angle.summary(0, 180, 18);
   r.details["hausdorff"] = per_patch;
   r.notes.push_back("quality is informational: it fails only on thresholds the caller sets");

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "mesher/tet_quality.h"
 #include "peers/cgal_mesh3.h"
 #include "peers/tetgen.h"
 #include "support/cube_fixture.h"
@@ -77,6 +80,35 @@ TEST(CgalMesh3, MatchedCriteriaAreDelpscsOnly) {
   EXPECT_GT(b.mesh.points.size(), a.mesh.points.size() + 10) << "cell_size should add interior vertices";
   EXPECT_GE(a.seconds_setup, 0);
   EXPECT_LE(a.seconds_setup, a.seconds);
+}
+
+double min_dihedral(const StratifiedMesh& m) {
+  double best = 180;
+  for (const auto& t : m.tets)
+    best = std::min(best, mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]], m.points[t.v[3]]));
+  return best;
+}
+
+// "cgal-opt": the same refinement, then CGAL's perturbation and exudation,
+// timed apart and included in the whole time; it never makes the worst
+// tetrahedron worse.
+TEST(CgalMesh3, OptimisedRunsPerturbAndExude) {
+  const CgalMesh3Options m = CgalMesh3Options::matched(0.25, 2.0);
+  const CgalMesh3Options o = CgalMesh3Options::optimised(0.25, 2.0);
+  EXPECT_FALSE(m.optimise);
+  EXPECT_TRUE(o.optimise);
+  EXPECT_DOUBLE_EQ(o.facet_size, m.facet_size);
+  EXPECT_EQ(o.cell_size, 0);
+  const PeerRun a = run_cgal_mesh3(testing::unit_cube_psc(), m);
+  const PeerRun b = run_cgal_mesh3(testing::unit_cube_psc(), o);
+  ASSERT_TRUE(a.ok && b.ok) << a.message << b.message;
+  EXPECT_EQ(b.tool, "cgal-mesh3-opt");
+  EXPECT_NE(b.command.find("perturb exude"), std::string::npos) << b.command;
+  EXPECT_NE(a.command.find("no_perturb no_exude"), std::string::npos) << a.command;
+  EXPECT_EQ(a.seconds_optimise, 0);
+  EXPECT_GT(b.seconds_optimise, 0);
+  EXPECT_LE(b.seconds_optimise, b.seconds);
+  EXPECT_GE(min_dihedral(b.mesh), min_dihedral(a.mesh) - 1e-9);
 }
 
 TEST(CgalMesh3, RefusesAnOpenSurface) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -34,6 +35,26 @@ TEST(BenchTable, LambdaColumnKeepsItsDigits) {
   EXPECT_NE(table.find("criteria:"), std::string::npos) << "the table says how the peers' sizes follow lambda";
   EXPECT_NE(table.find("net/v"), std::string::npos) << table;
   EXPECT_NE(table.find("  2.25 "), std::string::npos) << "the memory per vertex without the start-up's\n" << table;
+}
+
+// The quality table: every tool's min and median dihedral, shares of tets
+// below 5 and 10 degrees (percent), max radius-edge and min triangle angle.
+TEST(BenchTable, QualityTableShowsEveryTool) {
+  nlohmann::json d = row("delpsc", 0.015), c = row("cgal-opt", 0.015);
+  d["quality"] = {{"min_dihedral_deg", 4.61}, {"median_dihedral_deg", 46.2}, {"share_tets_below_5deg", 0.0001},
+                  {"share_tets_below_10deg", 0.0123}, {"max_radius_edge", 3.5}, {"min_triangle_angle_deg", 21.7}};
+  c["quality"] = {{"min_dihedral_deg", 3.97}};
+  const std::string table = bench_table({{"rows", {d, c}}});
+  for (const char* column : {"mindih", "meddih", "<5 %", "<10 %", "maxRE", "mintri"})
+    EXPECT_NE(table.find(column), std::string::npos) << column << "\n" << table;
+  EXPECT_NE(table.find("4.61    46.2    0.01    1.23     3.5"), std::string::npos) << table;
+  EXPECT_NE(table.find("3.97"), std::string::npos) << table;
+  EXPECT_NE(table.find("cgal-opt = cgal + CGAL's perturb_mesh_3"), std::string::npos) << table;
+}
+
+TEST(BenchTable, KnowsCgalOpt) {
+  EXPECT_NE(std::find(kBenchTools.begin(), kBenchTools.end(), "cgal-opt"), kBenchTools.end());
+  EXPECT_NE(bench_tool_list().find("cgal-opt"), std::string::npos);
 }
 
 }  // namespace

@@ -25,5 +25,14 @@ TEST(Svg, LogLogDropsNonPositiveValues) {
   EXPECT_NE(svg_loglog("empty", "x", "y", {}).find("no data"), std::string::npos);
 }
 
+// A histogram drawn as lines (one per tool): a linear plot keeps zeros and
+// starts its y axis at 0.
+TEST(Svg, LinearLinesKeepZeros) {
+  const std::string svg = svg_lines("min dihedral", "deg", "% of tets", {{"delpsc", {0, 1, 2}, {0, 5, 3}}}, false, false);
+  EXPECT_EQ(count(svg, "<circle"), 3);
+  EXPECT_NE(svg.find(">0</text>"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("(log)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace delpsc

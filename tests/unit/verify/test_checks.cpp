@@ -260,6 +260,36 @@ TEST(Checks, QualityThresholds) {
   EXPECT_GT(r.checks.at(0).count("dihedral-below-threshold"), 0);
 }
 
+// The figures a meshing person looks at first: median dihedral, and the
+// share of tetrahedra whose smallest dihedral is below 5 and 10 degrees,
+// here made to count exactly one flattened tetrahedron.
+TEST(Checks, QualitySharesCountSlivers) {
+  auto c = make_cube(kN);
+  VerifyOptions o;
+  o.checks = {"quality"};
+  const auto before = verify_mesh(c.psc, c.mesh, o);
+  const CheckResult& q = before.checks.at(0);
+  EXPECT_EQ(q.figure("share_tets_below_5deg"), 0.0);
+  EXPECT_GT(q.figure("median_dihedral_deg"), q.figure("min_dihedral_deg"));
+  ASSERT_TRUE(q.details.contains("tet_min_dihedral_deg"));
+  // A tetrahedron of four nearly coplanar points: all its dihedrals are near 0 or 180.
+  const int base = static_cast<int>(c.mesh.points.size());
+  c.mesh.points.push_back({0, 0, 0});
+  c.mesh.points.push_back({1, 0, 0});
+  c.mesh.points.push_back({0, 1, 0});
+  c.mesh.points.push_back({1, 1, 1e-4});
+  c.mesh.weights.resize(c.mesh.points.size(), 0.0);
+  c.mesh.point_dimension.resize(c.mesh.points.size(), 3);
+  c.mesh.tets.push_back({{base, base + 1, base + 2, base + 3}, 0});
+  const auto after = verify_mesh(c.psc, c.mesh, o);
+  const CheckResult& s = after.checks.at(0);
+  const double tets = s.figure("tets");
+  EXPECT_DOUBLE_EQ(s.figure("share_tets_below_5deg"), 1.0 / tets);
+  EXPECT_DOUBLE_EQ(s.figure("share_tets_below_10deg"), 1.0 / tets);
+  EXPECT_LT(s.figure("min_dihedral_deg"), 0.1);
+  EXPECT_EQ(s.details["tet_min_dihedral_deg"]["histogram"]["counts"][0].get<long>(), 1);
+}
+
 TEST(Checks, BadInputThrows) {
   auto c = make_cube(kN);
   VerifyOptions o;
