@@ -42,7 +42,7 @@ enable_testing()
 # One library per folder; a folder joins the build once it has a CMakeLists.txt.
 # Dependencies point one way: cli -> reports -> {mesher, verify, generators, peers} -> psc,
 # harness (child processes, measurements) below them all.
-foreach(module harness psc verify mesher generators peers reports fuzz cli tests)
+foreach(module harness psc verify mesher generators peers reports fuzz certify cli tests)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

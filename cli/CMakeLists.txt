@@ -1,6 +1,7 @@
 # The single `delpsc` executable: one file per subcommand.
 add_executable(delpsc
   main.cpp
+  numeric_options.cpp
   cmd_import.cpp
   cmd_info.cpp
   cmd_peer.cpp
@@ -19,7 +20,7 @@ target_sources(delpsc PRIVATE cmd_verify.cpp)
 target_link_libraries(delpsc PRIVATE delpsc_verify)
 # delpsc mesh (mesher/)
 target_sources(delpsc PRIVATE cmd_mesh.cpp mesh_progress.cpp)
-target_link_libraries(delpsc PRIVATE delpsc_mesher)
+target_link_libraries(delpsc PRIVATE delpsc_mesher delpsc_certify)
 # delpsc fuzz (fuzz/)
 target_sources(delpsc PRIVATE cmd_fuzz.cpp)
 target_link_libraries(delpsc PRIVATE delpsc_fuzz delpsc_harness)

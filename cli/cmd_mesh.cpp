@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "certify/certificate.h"
 #include "cli/commands.h"
 #include "cli/mesh_progress.h"
 #include "harness/peak_memory.h"
@@ -26,6 +27,8 @@ struct MeshArgs {
   double lambda = 0;
   bool quiet = false;
   bool no_exude = false;
+  bool certify = false;
+  int max_refinements = 3;
   MeshParameters params;
   ImportOptions import;
 };
@@ -42,6 +45,52 @@ std::string default_mesh_output(const std::string& input) {
   return (in.parent_path() / (stem + ".vtu")).string();
 }
 
+// What the user asked for, as the certificate records it.
+nlohmann::json parameters_json(const MeshArgs& args, const MeshParameters& params) {
+  nlohmann::json j = {{"rho", params.criteria.rho},
+                      {"sliver_bound", params.criteria.sliver_bound},
+                      {"exude", params.exude},
+                      {"exude_share", params.budgets.exude_time_share},
+                      {"surface_only", params.surface_only},
+                      {"angle", args.import.angle_deg},
+                      {"max_vertices", params.budgets.max_vertices},
+                      {"time_limit", params.budgets.time_limit_s},
+                      {"max_refinements", args.max_refinements}};
+  if (params.criteria.lambda > 0) j["lambda"] = params.criteria.lambda;
+  else j["lambda_rel"] = params.criteria.lambda_rel;
+  return j;
+}
+
+// --certify: mesh, judge the written mesh, halve lambda until certified or
+// out of refinements; OUT.certificate.json says what was reached.
+int run_certified_mesh(const MeshArgs& args, const Psc& psc, const MeshParameters& params) {
+  CertifyOptions options;
+  options.params = params;
+  options.params.progress = nullptr;
+  options.max_refinements = args.max_refinements;
+  options.on_attempt = [&args](const CertifyAttempt& a) {
+    if (args.quiet) return;
+    std::cerr << "certify: lambda " << a.lambda << ": " << a.vertices << " vertices, " << a.verdict << " ("
+              << a.mesh_seconds << " s meshing, " << a.verify_seconds << " s judging)\n";
+  };
+  const CertifyResult result = certify_mesh(psc, args.output, options);
+  const std::string certificate_path = args.output + ".certificate.json";
+  const nlohmann::json certificate = make_certificate(args.input, args.output, parameters_json(args, params), result);
+  write_text_atomically(certificate_path, certificate.dump(2) + "\n");
+  if (!args.report.empty())
+    write_text_atomically(args.report, mesh_report_json(psc, options.params, result.mesh).dump(2) + "\n");
+  if (!result.certified) {
+    std::cerr << "delpsc mesh: " << result.message << "\n  wrote " << args.output << " and " << certificate_path
+              << " (not certified)\n";
+    return kExitCheckFailed;
+  }
+  if (!args.quiet)
+    std::cout << args.input << ": certified at lambda " << result.attempts.back().lambda << " after "
+              << result.attempts.size() - 1 << " refinement(s): " << result.mesh.mesh.points.size() << " points\n"
+              << report_to_table(result.report) << "  wrote " << args.output << " and " << certificate_path << "\n";
+  return kExitOk;
+}
+
 int run_mesh(MeshArgs& args) {
   const bool output_named = !args.output.empty();
   if (!output_named) args.output = default_mesh_output(args.input);
@@ -52,6 +101,7 @@ int run_mesh(MeshArgs& args) {
   params.exude = !args.no_exude;
   const double lambda = params.criteria.lambda > 0 ? params.criteria.lambda
                                                    : params.criteria.lambda_rel * bounding_box(psc.vertices).diagonal();
+  if (args.certify) return run_certified_mesh(args, psc, params);
   MeshProgressLine line(stderr, isatty(fileno(stderr)) != 0, expected_vertices(psc, lambda, params.surface_only));
   if (!args.quiet) params.progress = [&line](const MeshProgress& p) { line.update(p); };
   // The process's peak before meshing (executable, libraries, the input):
@@ -119,6 +169,13 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 180.0));
   sub->add_option("--report", args->report, "write the JSON run report here");
+  auto* certify = sub->add_flag("--certify", args->certify,
+                                "judge the mesh with every check and halve lambda until it is certified; writes "
+                                "OUT.certificate.json (exit 1 when not certified within --max-refinements)");
+  sub->add_option("--max-refinements", args->max_refinements, "with --certify: halvings of lambda at most")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20))
+      ->needs(certify);
   sub->add_flag("--quiet", args->quiet, "no progress line and no summary");
   sub->callback([&action, args] { action = [args] { return run_mesh(*args); }; });
 }

@@ -2,10 +2,12 @@
 // the independent checkers (verify/verify.h). A table on stdout, the full
 // report as JSON; exit 0 when every requested check passes, 1 when one fails, 4 when
 // none fails but one is undecided.
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "certify/certificate.h"
 #include "cli/commands.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
@@ -21,6 +23,7 @@ struct VerifyArgs {
   std::string mesh;
   std::string checks;  // comma-separated; empty = all
   std::string json;
+  std::string certificate;  // re-check a delivered mesh against it
   VerifyOptions options;
 };
 
@@ -33,12 +36,38 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
+nlohmann::json read_certificate(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError("file-readable", path, "cannot open " + path);
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw InputError("certificate-format", path, path + " is not JSON");
+  return j;
+}
+
 int run_verify(VerifyArgs args) {
   args.options.checks = split_list(args.checks);
-  const Psc psc = load_psc(args.psc);
+  nlohmann::json certificate;
+  if (!args.certificate.empty()) {
+    certificate = read_certificate(args.certificate);
+    args.options.checks = certificate_checks(certificate);  // judge again with the same checks
+  }
+  ImportOptions import;  // a surface input is imported as the certified run imported it
+  if (certificate.contains("parameters") && certificate["parameters"].contains("angle"))
+    import.angle_deg = certificate["parameters"]["angle"].get<double>();
+  const Psc psc = load_psc(args.psc, import);
   const StratifiedMesh mesh = read_mesh(args.mesh);
   const VerifyReport report = verify_mesh(psc, mesh, args.options);
   std::cout << args.mesh << " against " << args.psc << "\n" << report_to_table(report);
+  if (!certificate.is_null()) {
+    const std::vector<std::string> diffs = certificate_differences(certificate, args.psc, args.mesh, report);
+    for (const std::string& d : diffs) std::cout << "certificate: differs: " << d << "\n";
+    if (!diffs.empty()) {
+      std::cerr << "delpsc verify: " << args.mesh << " does not match " << args.certificate << " (" << diffs.size()
+                << " differences)\n";
+      return kExitCheckFailed;
+    }
+    std::cout << "certificate: " << args.certificate << " matches (hashes, every check's verdict and figures)\n";
+  }
   if (!args.json.empty()) {
     nlohmann::json j = report_to_json(report);
     j["psc"] = args.psc;
@@ -63,6 +92,9 @@ void add_verify_command(CLI::App& app, Action& action) {
   sub->add_option("mesh", args->mesh, "the mesh (.vtu, .mesh; a foreign .mesh is assigned by geometry)")->required();
   sub->add_option("--checks", args->checks, "comma-separated subset of vertices,manifold,boundary,topology,tbp,quality");
   sub->add_option("--json", args->json, "write the full report as JSON here");
+  sub->add_option("--certificate", args->certificate,
+                  "re-check a delivered mesh against its certificate (delpsc mesh --certify): hashes of both files, "
+                  "every check's verdict and figures; exit 1 on any difference");
   sub->add_option("--tolerance", args->options.tolerance_rel,
                   "a vertex lies on an element within this fraction of the bounding-box diagonal")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/numeric_options.h"
 #include "psc/errors.h"
 
 namespace {
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
+    cli::refuse_non_finite_options(app);
     return action ? action() : kExitBadInput;
   } catch (const InputError& e) {
     std::cerr << "delpsc: error: " << e.what() << "\n";

@@ -13,9 +13,13 @@ add_library(delpsc_psc
   mesh_io.cpp
   mesh_medit.cpp
   mesh_vtu.cpp
+  version.cpp
 )
 target_include_directories(delpsc_psc PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(delpsc_psc
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE DELPSC_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS DELPSC_VERSION="${PROJECT_VERSION}-${DELPSC_GIT}")
 delpsc_warnings(delpsc_psc)

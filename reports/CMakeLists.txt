@@ -1,10 +1,7 @@
 # Nightly correctness report and comparative benchmark. VTK rendering lives
 # only in render.cpp.
-execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE DELPSC_GIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 add_library(delpsc_reports render.cpp manifest.cpp case_runner.cpp svg_plot.cpp html_report.cpp report.cpp bench.cpp run_files.cpp expected_failures.cpp)
 target_include_directories(delpsc_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(delpsc_reports PRIVATE DELPSC_VERSION="${PROJECT_VERSION}-${DELPSC_GIT}")
 target_link_libraries(delpsc_reports PUBLIC delpsc_psc delpsc_harness delpsc_generators
   PRIVATE CGAL::CGAL VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage)
 # VTK's object factories (the OpenGL2 render window) register through autoinit.

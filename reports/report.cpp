@@ -17,15 +17,12 @@
 
 #include "harness/child_process.h"
 #include "psc/atomic_file.h"
+#include "psc/version.h"
 #include "psc/errors.h"
 #include "reports/run_files.h"
 #include "reports/case_runner.h"
 #include "reports/html_report.h"
 #include "reports/manifest.h"
-
-#ifndef DELPSC_VERSION
-#define DELPSC_VERSION "unknown"
-#endif
 
 namespace delpsc {
 namespace {
@@ -73,7 +70,7 @@ json versions() {
   std::string tetgen = "?";
   const ChildResult r = run_child({"dpkg-query", "-W", "-f=${Version}", "tetgen"});
   if (r.outcome == ChildResult::Outcome::Exited && r.exit_code == 0) tetgen = r.out;
-  return {{"delpsc", DELPSC_VERSION}, {"cgal", CGAL_VERSION_STR}, {"tetgen", tetgen}};
+  return {{"delpsc", delpsc_version()}, {"cgal", CGAL_VERSION_STR}, {"tetgen", tetgen}};
 }
 
 void write_results(const json& results, const std::string& dir, const json& comparison) {

@@ -18,10 +18,11 @@ cd "$(dirname "$0")/.."
 #   ccache              fast rebuilds of the CGAL-heavy translation units
 #   xvfb                headless rendering for reports (VTK pictures)
 #   chromium            the report page is checked in a headless browser
+#   libssl-dev          SHA-256 (OpenSSL's libcrypto) for the certificates of delpsc mesh --certify
 #   cmake g++ make      the build
 PACKAGES=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcgal-demo
   tetgen libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
-  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev xvfb xauth libgl1-mesa-dri chromium)
+  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev libssl-dev xvfb xauth libgl1-mesa-dri chromium)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

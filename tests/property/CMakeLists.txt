@@ -32,6 +32,18 @@ foreach(case_json ${kept})
   # Exit 4 (undecided: a check could not decide) shows as skipped, never as passed.
   add_test(NAME regression.${name} COMMAND delpsc fuzz --replay ${case_json})
   set_tests_properties(regression.${name} PROPERTIES LABELS "${labels}" TIMEOUT 600 SKIP_RETURN_CODE 4)
+
+  # An open "homeomorphic" case failed at its finest lambda, which the theory
+  # allows (lambda not yet small enough): `delpsc mesh --certify` from the
+  # case's first lambda must find one that is certified (certify.NAME).
+  if(status STREQUAL "open" AND property STREQUAL "homeomorphic")
+    string(JSON lambda_rel GET "${case_text}" options lambda_rel)
+    string(REGEX REPLACE "\\.case\\.json$" ".psc.json" psc_json ${case_json})
+    add_test(NAME certify.${name}
+      COMMAND delpsc mesh ${psc_json} -o ${CMAKE_CURRENT_BINARY_DIR}/certify.${name}.vtu --lambda-rel ${lambda_rel}
+              --certify --max-refinements 5 --quiet)
+    set_tests_properties(certify.${name} PROPERTIES LABELS "property;regression;certify" TIMEOUT 600)
+  endif()
 endforeach()
 
 # tbp's restricted Delaunay complex against the independent oracle (verify/oracle).
