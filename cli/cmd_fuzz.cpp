@@ -40,6 +40,7 @@ struct FuzzArgs {
   std::uint64_t seed = 1;
   double lambda_rel = 0.2;
   int halvings = 1;
+  int certify_halvings = 3;
   double case_seconds = 120;
   long case_number = -1;  // internal: run one case in this process
   double shrink_seconds = 0;  // internal: time the child may spend shrinking
@@ -56,6 +57,7 @@ FuzzOptions options_of(const FuzzArgs& a) {
   o.caps = default_fuzz_caps();
   o.lambda_rel = a.lambda_rel;
   o.halvings = a.halvings;
+  o.certify_halvings = a.certify_halvings;
   o.time_limit_s = a.case_seconds / 4;  // room for every lambda and the determinism rerun
   return o;
 }
@@ -108,7 +110,8 @@ int run_campaign(const FuzzArgs& a) {
       std::vector<std::string> argv = {"/proc/self/exe", "fuzz", "--case", std::to_string(n),
                                        "--seed", std::to_string(a.seed), "--out", a.out,
                                        "--lambda-rel", std::to_string(a.lambda_rel), "--halvings",
-                                       std::to_string(a.halvings), "--case-seconds", std::to_string(a.case_seconds),
+                                       std::to_string(a.halvings), "--certify-halvings",
+                                       std::to_string(a.certify_halvings), "--case-seconds", std::to_string(a.case_seconds),
                                        "--shrink-seconds", std::to_string(std::max(10.0, budget_s - elapsed()))};
       if (!a.families.empty()) argv.insert(argv.end(), {"--families", a.families});
       ChildLimits limits;
@@ -239,6 +242,10 @@ void add_fuzz_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 10.0));
   sub->add_option("--halvings", args->halvings, "halvings of lambda; topology is judged at the finest")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 6));
+  sub->add_option("--certify-halvings", args->certify_halvings,
+                  "property certify: further halvings of lambda after the finest, until every check passes")
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
   sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")->capture_default_str();

@@ -61,7 +61,8 @@ std::string write_counterexample(const FuzzOutcome& outcome, const std::string& 
                   {"halvings", options.halvings},
                   {"max_vertices", options.max_vertices},
                   {"time_limit_s", options.time_limit_s},
-                  {"check_determinism", options.check_determinism}};
+                  {"check_determinism", options.check_determinism},
+                  {"certify_halvings", options.certify_halvings}};
   if (!rc_params.empty()) j["rc_params"] = rc_params;
   json failures = json::array();
   for (const auto& f : outcome.failures) failures.push_back({{"property", f.property}, {"message", f.message}});
@@ -89,6 +90,7 @@ Counterexample read_counterexample(const std::string& path) {
     k.options.max_vertices = o.at("max_vertices").get<long>();
     k.options.time_limit_s = o.at("time_limit_s").get<double>();
     k.options.check_determinism = o.at("check_determinism").get<bool>();
+    k.options.certify_halvings = o.value("certify_halvings", k.options.certify_halvings);
     k.rc_params = j.value("rc_params", "");
     for (const json& f : j.value("failures", json::array())) {
       if (f.value("property", "") == k.property) k.message = f.value("message", "");
@@ -120,11 +122,13 @@ bool add_to_manifest(const std::string& case_json_path, const std::string& manif
   const auto manifest_dir = std::filesystem::absolute(manifest_path).parent_path();
   const std::string input =
       std::filesystem::relative(std::filesystem::absolute(k.psc_path), manifest_dir).generic_string();
-  const bool about_topology = k.property == "homeomorphic" || k.property == "tbp-implies-homeomorphic";
+  const bool about_topology = k.property == "certify" || k.property == "tbp-implies-homeomorphic";
+  // A certify case is judged down to the last lambda its property may reach.
+  const int last = std::max(0, k.options.halvings) + (k.property == "certify" ? k.options.certify_halvings : 0);
   json params = json::array();
-  for (int h = 0; h <= std::max(0, k.options.halvings); ++h) {
+  for (int h = 0; h <= last; ++h) {
     json checks = {"vertices", "manifold", "boundary"};
-    if (about_topology && h == k.options.halvings) checks.insert(checks.end(), {"topology", "tbp"});
+    if (about_topology && h == last) checks.insert(checks.end(), {"topology", "tbp"});
     params.push_back({{"name", "lambda" + std::to_string(h)},
                       {"lambda_rel", k.options.lambda_rel / (1 << h)},
                       {"time_limit_s", 2 * k.options.time_limit_s + 60},  // meshing and judging

@@ -72,11 +72,48 @@ std::string undecided_checks(const VerifyReport& report, const std::vector<std::
   return out;
 }
 
+const std::vector<std::string> kEveryCheck = {"vertices", "manifold", "boundary", "topology", "tbp"};
+
+// `certify`: the finest lambda's judgement, then up to certify_halvings
+// further halvings, until every check passes. Fails with the last round's
+// findings; undecided when the last round's only trouble was undecided.
+template <class Fail, class Undecided>
+void judge_certify(const Psc& psc, const FuzzOptions& options, const VerifyReport& finest, const std::string& at,
+                   FuzzOutcome& out, Fail fail, Undecided undecided) {
+  if (finest.passed()) return;
+  std::string findings = at + first_findings(finest, kEveryCheck);
+  std::string unsure = at + undecided_checks(finest, kEveryCheck);
+  bool failed = finest.verdict() == CheckStatus::Fail;
+  for (int h = 1; h <= options.certify_halvings; ++h) {
+    MeshParameters params;
+    params.criteria.lambda_rel = options.lambda_rel / std::pow(2.0, options.halvings + h);
+    params.budgets.max_vertices = options.max_vertices;
+    params.budgets.time_limit_s = options.time_limit_s;
+    const MeshResult result = mesh_psc(psc, params);
+    const std::string here = "lambda_rel " + std::to_string(params.criteria.lambda_rel) + ": ";
+    out.mesh_vertices = static_cast<long>(result.mesh.points.size());
+    if (result.status != MeshStatus::Ok) {
+      fail("certify", here + "budget exhausted before a certified mesh: " + result.message + " (before: " + findings + ")");
+      return;
+    }
+    VerifyOptions vo;
+    vo.checks = kEveryCheck;
+    const VerifyReport report = verify_mesh(psc, result.mesh, vo);
+    if (report.passed()) return;
+    failed = report.verdict() == CheckStatus::Fail;
+    findings = here + first_findings(report, kEveryCheck);
+    unsure = here + undecided_checks(report, kEveryCheck);
+  }
+  const std::string tried = " (after " + std::to_string(options.certify_halvings) + " further halvings)";
+  if (failed) fail("certify", findings + tried);
+  else undecided("certify", unsure + tried);
+}
+
 }  // namespace
 
 const std::vector<std::string>& fuzz_property_names() {
   static const std::vector<std::string> names = {"generator-valid", "expected-on-input",        "terminates",
-                                                 "t1-t2",           "tbp-implies-homeomorphic", "homeomorphic",
+                                                 "t1-t2",           "tbp-implies-homeomorphic", "certify",
                                                  "deterministic",   "no-exception"};
   return names;
 }
@@ -180,12 +217,7 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
           fail("tbp-implies-homeomorphic", at + "tbp passes but " + topology);
         if (t12.empty() && tbp && tbp->status == CheckStatus::Undecided && !topology.empty())
           undecided("tbp-implies-homeomorphic", at + "topology fails and " + undecided_checks(report, {"tbp"}));
-        if (finest) {
-          const std::string homeo = first_findings(report, {"topology", "tbp"});
-          if (!homeo.empty()) fail("homeomorphic", at + homeo);
-          const std::string homeo_undecided = undecided_checks(report, {"topology", "tbp"});
-          if (homeo.empty() && !homeo_undecided.empty()) undecided("homeomorphic", at + homeo_undecided);
-        }
+        if (finest) judge_certify(psc, options, report, at, out, fail, undecided);
         if (h == 0 && options.check_determinism) {
           const MeshResult again = mesh_psc(psc, params);
           if (!same_mesh(result.mesh, again.mesh))

@@ -26,6 +26,8 @@ struct FuzzOptions {
   double time_limit_s = 60;
   // Mesh the coarsest lambda twice and compare the outputs.
   bool check_determinism = true;
+  // `certify` may halve lambda this many more times after the finest.
+  int certify_halvings = 3;
 };
 
 // The properties, in the order they are judged.
@@ -35,7 +37,12 @@ struct FuzzOptions {
 //   t1-t2              vertices, manifold and boundary checks pass at every lambda
 //   tbp-implies-homeomorphic  at every lambda: when tbp passes, topology passes
 //                      (Edelsbrunner-Shah; holds however coarse the mesh)
-//   homeomorphic       topology and tbp checks pass at the finest lambda
+//   certify            every check (vertices, manifold, boundary, topology,
+//                      tbp) passes at the finest lambda or within
+//                      certify_halvings further halvings: what `delpsc mesh
+//                      --certify` delivers. DelPSC's theorem promises a
+//                      homeomorphic mesh only for lambda small enough, so a
+//                      coarse mesh that is not yet homeomorphic is no failure.
 //   deterministic      meshing twice gives identical output
 //   no-exception       nothing threw (a message names the exception)
 const std::vector<std::string>& fuzz_property_names();

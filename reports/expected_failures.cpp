@@ -26,7 +26,8 @@ ExpectedFailure expected_failure(const CorpusCase& c, const ParamSet& p, const s
   for (const auto& f : k.value("failures", nlohmann::json::array()))
     if (open || f.value("property", "") != k.value("property", "")) properties.push_back(f.value("property", ""));
   for (const std::string& property : properties) {
-    if ((property == "homeomorphic" || property == "tbp-implies-homeomorphic") && p.lambda_rel == finest)
+    const bool about_topology = property == "certify" || property == "homeomorphic" || property == "tbp-implies-homeomorphic";
+    if (about_topology && p.lambda_rel == finest)
       out.checks.insert(out.checks.end(), {"topology", "tbp"});
     if (property == "t1-t2") out.checks.insert(out.checks.end(), {"vertices", "manifold", "boundary"});
     if (property == "terminates") out.checks.push_back("mesh");

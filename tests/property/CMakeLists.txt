@@ -33,10 +33,10 @@ foreach(case_json ${kept})
   add_test(NAME regression.${name} COMMAND delpsc fuzz --replay ${case_json})
   set_tests_properties(regression.${name} PROPERTIES LABELS "${labels}" TIMEOUT 600 SKIP_RETURN_CODE 4)
 
-  # An open "homeomorphic" case failed at its finest lambda, which the theory
-  # allows (lambda not yet small enough): `delpsc mesh --certify` from the
-  # case's first lambda must find one that is certified (certify.NAME).
-  if(status STREQUAL "open" AND property STREQUAL "homeomorphic")
+  # A case closed as certify (not homeomorphic at its finest lambda, which
+  # the theory allows): `delpsc mesh --certify` from the case's first lambda
+  # must find one that is certified (certify.NAME).
+  if(status STREQUAL "fixed" AND property STREQUAL "certify")
     string(JSON lambda_rel GET "${case_text}" options lambda_rel)
     string(REGEX REPLACE "\\.case\\.json$" ".psc.json" psc_json ${case_json})
     add_test(NAME certify.${name}

@@ -24,12 +24,12 @@ std::string temp_dir(const std::string& name) {
 }
 
 // A genus-2 surface meshed at half the diagonal: far too coarse to keep its
-// handles, so "homeomorphic" fails, every time.
+// handles, so "certify" (with no further halvings) fails, every time.
 FuzzOutcome coarse_genus() {
   FuzzOutcome o;
   o.input.family = "genus";
   o.input.params = {{"genus", 2}};
-  o.failures = {{"homeomorphic", "betti-mismatch patch:0"}};
+  o.failures = {{"certify", "betti-mismatch patch:0"}};
   return o;
 }
 
@@ -38,6 +38,7 @@ FuzzOptions one_lambda(double lambda_rel) {
   o.lambda_rel = lambda_rel;
   o.halvings = 0;
   o.check_determinism = false;
+  o.certify_halvings = 0;
   return o;
 }
 
@@ -80,10 +81,10 @@ namespace {
 
 TEST(Counterexample, RoundTripsThroughItsFiles) {
   const std::string dir = temp_dir("ce-roundtrip");
-  const std::string path = write_counterexample(coarse_genus(), "homeomorphic", one_lambda(0.5), dir);
-  EXPECT_EQ(fs::path(path).filename().string().rfind("fuzz-homeomorphic-genus-s1-", 0), 0u) << path;
+  const std::string path = write_counterexample(coarse_genus(), "certify", one_lambda(0.5), dir);
+  EXPECT_EQ(fs::path(path).filename().string().rfind("fuzz-certify-genus-s1-", 0), 0u) << path;
   Counterexample k = read_counterexample(path);
-  EXPECT_EQ(k.property, "homeomorphic");
+  EXPECT_EQ(k.property, "certify");
   EXPECT_EQ(k.status, "open");
   EXPECT_EQ(k.input.family, "genus");
   EXPECT_EQ(k.input.params.at("genus"), 2);
@@ -106,7 +107,7 @@ TEST(Counterexample, MalformedCaseFileIsNamed) {
 }
 
 TEST(Counterexample, OpenCaseThatStillFailsIsAsExpected) {
-  const std::string path = write_counterexample(coarse_genus(), "homeomorphic", one_lambda(0.5), temp_dir("ce-open"));
+  const std::string path = write_counterexample(coarse_genus(), "certify", one_lambda(0.5), temp_dir("ce-open"));
   const ReplayResult r = replay_counterexample(path);
   EXPECT_FALSE(r.property_holds);
   EXPECT_TRUE(r.as_expected) << r.summary;
@@ -129,29 +130,29 @@ FuzzOutcome outcome_failing(const std::vector<std::string>& properties) {
 }
 
 TEST(Counterexample, ReplayOfAnOpenCaseIsAnXfailOnlyWithTheRecordedFailures) {
-  const Counterexample k = open_case({"homeomorphic"});
-  EXPECT_EQ(judge_replay(k, outcome_failing({"homeomorphic"}), "k.case.json").verdict, "xfail");
-  const ReplayResult more = judge_replay(k, outcome_failing({"homeomorphic", "t1-t2"}), "k.case.json");
+  const Counterexample k = open_case({"certify"});
+  EXPECT_EQ(judge_replay(k, outcome_failing({"certify"}), "k.case.json").verdict, "xfail");
+  const ReplayResult more = judge_replay(k, outcome_failing({"certify", "t1-t2"}), "k.case.json");
   EXPECT_EQ(more.verdict, "fail");
   EXPECT_FALSE(more.as_expected);
   EXPECT_NE(more.summary.find("NEW FAILURE on an open case: t1-t2"), std::string::npos) << more.summary;
-  const ReplayResult fewer = judge_replay(open_case({"homeomorphic", "t1-t2"}), outcome_failing({"homeomorphic"}), "k.case.json");
+  const ReplayResult fewer = judge_replay(open_case({"certify", "t1-t2"}), outcome_failing({"certify"}), "k.case.json");
   EXPECT_EQ(fewer.verdict, "fail");
   EXPECT_NE(fewer.summary.find("t1-t2 now hold"), std::string::npos) << fewer.summary;
 }
 
 TEST(Counterexample, ReplayOfAFixedCaseFailsOnAnyFailure) {
-  Counterexample k = open_case({"homeomorphic"});
+  Counterexample k = open_case({"certify"});
   k.status = "fixed";
   EXPECT_EQ(judge_replay(k, outcome_failing({}), "k.case.json").verdict, "pass");
   EXPECT_EQ(judge_replay(k, outcome_failing({"deterministic"}), "k.case.json").verdict, "fail");
 }
 
 TEST(Counterexample, ReplayThatCannotBeJudgedIsUndecidedNeverAPass) {
-  Counterexample k = open_case({"homeomorphic"});
+  Counterexample k = open_case({"certify"});
   k.status = "fixed";
   FuzzOutcome o;
-  o.undecided.push_back({"homeomorphic", "tbp undecided"});
+  o.undecided.push_back({"certify", "tbp undecided"});
   const ReplayResult r = judge_replay(k, o, "k.case.json");
   EXPECT_EQ(r.verdict, "undecided");
   EXPECT_FALSE(r.as_expected);
@@ -159,7 +160,7 @@ TEST(Counterexample, ReplayThatCannotBeJudgedIsUndecidedNeverAPass) {
 }
 
 TEST(Counterexample, FixedCaseThatFailsAgainIsARegression) {
-  const std::string path = write_counterexample(coarse_genus(), "homeomorphic", one_lambda(0.5), temp_dir("ce-regr"));
+  const std::string path = write_counterexample(coarse_genus(), "certify", one_lambda(0.5), temp_dir("ce-regr"));
   set_status(path, "fixed");
   const ReplayResult r = replay_counterexample(path);
   EXPECT_FALSE(r.as_expected);
@@ -186,7 +187,7 @@ TEST(Counterexample, AddedToTheManifestAsAReadableRegressionCase) {
   const std::size_t before = read_manifest(manifest).cases.size();
   FuzzOptions two = one_lambda(0.5);
   two.halvings = 1;
-  const std::string path = write_counterexample(coarse_genus(), "homeomorphic", two, dir + "/regression");
+  const std::string path = write_counterexample(coarse_genus(), "certify", two, dir + "/regression");
   ASSERT_TRUE(add_to_manifest(path, manifest));
   EXPECT_FALSE(add_to_manifest(path, manifest)) << "added twice";
   const Manifest m = read_manifest(manifest);

@@ -30,12 +30,13 @@ TEST(FuzzCommand, CampaignKeepsCounterexamplesInTheManifest) {
   std::filesystem::create_directories(dir);
   const std::string manifest = dir + "/manifest.json";
   write_small_manifest(manifest);
-  // Genus 2 at half the diagonal cannot keep its handles: homeomorphic fails.
+  // Genus 2 at half the diagonal cannot keep its handles: certify, allowed
+  // no further halving, fails.
   const auto r = testing::run_command(std::string(DELPSC_BINARY) + " fuzz --minutes 0.02 --jobs 1 --families genus " +
-                                      "--halvings 0 --lambda-rel 0.5 --manifest " + manifest + " --out " + dir +
+                                      "--halvings 0 --certify-halvings 0 --lambda-rel 0.5 --manifest " + manifest + " --out " + dir +
                                       "/regression");
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("homeomorphic="), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("certify="), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(added to " + manifest + ")"), std::string::npos) << r.out;
   const Manifest m = read_manifest(manifest);
   EXPECT_TRUE(m.cases.back().has_tag("regression"));

@@ -153,13 +153,12 @@ DELPSC_FUZZ_PROP(TbpImpliesHomeomorphicAndDeterministic) {
   judge(*arbitrary_case(), quick_options(), {"tbp-implies-homeomorphic", "deterministic"}, first_failure);
 }
 
-// DISABLED_ in the default ctest run: at the short halving sequence ctest can
-// afford (lambda_rel 0.25, 0.125) the mesh is often not yet homeomorphic, as
-// the paper only promises for lambda small enough. Run it with
-// --gtest_also_run_disabled_tests, or `delpsc fuzz --halvings N` for a campaign.
-DELPSC_FUZZ_PROP(DISABLED_FinestLambdaIsHomeomorphic) {
+// DISABLED_ in the default ctest run: certifying (halving lambda until every
+// check passes) costs more meshes than ctest's short budget affords. Run it
+// with --gtest_also_run_disabled_tests, or `delpsc fuzz` for a campaign.
+DELPSC_FUZZ_PROP(DISABLED_EveryCaseCertifies) {
   static std::chrono::steady_clock::time_point first_failure;
-  judge(*arbitrary_case(), quick_options(), {"homeomorphic"}, first_failure);
+  judge(*arbitrary_case(), quick_options(), {"certify"}, first_failure);
 }
 
 }  // namespace

@@ -40,6 +40,8 @@ TEST(ExpectedFailures, OpenHomeomorphicCaseMayFailTopologyAndTbpAtItsFinestLambd
   EXPECT_TRUE(expected_failure(c, c.params[0], input).checks.empty());
   EXPECT_TRUE(expected_failure(c, c.params[1], kept_case("homeomorphic", "fixed")).checks.empty());
   EXPECT_TRUE(expected_failure(c, c.params[1], "/nowhere/k.psc.json").checks.empty());
+  EXPECT_EQ(expected_failure(c, c.params[1], kept_case("certify", "open")).checks, (std::vector<std::string>{"tbp", "topology"}));
+  EXPECT_TRUE(expected_failure(c, c.params[0], kept_case("certify", "open")).checks.empty());
 }
 
 TEST(ExpectedFailures, Verdicts) {
