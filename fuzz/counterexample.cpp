@@ -158,6 +158,8 @@ std::string joined(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
+constexpr const char* kRetiredHomeomorphic = "homeomorphic";
+
 std::vector<std::string> minus(const std::vector<std::string>& a, const std::vector<std::string>& b) {
   std::vector<std::string> out;
   std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -174,6 +176,9 @@ ReplayResult judge_replay(const Counterexample& k, const FuzzOutcome& outcome, c
   // (other recorded failures are known ones, kept in "failures").
   std::vector<std::string> expected = k.failing;
   if (k.status == "fixed") expected.erase(std::remove(expected.begin(), expected.end(), k.property), expected.end());
+  // "homeomorphic" (topology and tbp at the finest lambda) is no longer a
+  // property: certify replaced it. A record of it is history, not an expectation.
+  expected.erase(std::remove(expected.begin(), expected.end(), std::string(kRetiredHomeomorphic)), expected.end());
   const auto added = minus(failing, expected), gone = minus(expected, failing);
   std::string found;  // the first message of the kept property, else of the first failure
   for (const auto& f : outcome.failures)
