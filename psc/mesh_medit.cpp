@@ -4,11 +4,20 @@
 #include <fstream>
 #include <sstream>
 
+#include "psc/claimed_count.h"
 #include "psc/errors.h"
 #include "psc/mesh_formats.h"
 
 namespace delpsc {
 namespace {
+
+// Numbers in one record of a section (at least 1 for any other section).
+int min_fields(const std::string& section) {
+  if (section == "Vertices" || section == "Triangles") return 4;
+  if (section == "Tetrahedra") return 5;
+  if (section == "Edges") return 3;
+  return 1;
+}
 
 // The first line a delpsc-written file carries: its labels are ours.
 constexpr const char* kSignature = "# delpsc stratified mesh";
@@ -102,6 +111,7 @@ StratifiedMesh read_medit(const std::string& path) {
   in.seekg(0);
 
   Tokens tok(in, path);
+  const std::uintmax_t bytes = file_bytes(path);
   StratifiedMesh mesh;
   mesh.has_weights = false;
   mesh.labels_trusted = ours;
@@ -114,6 +124,8 @@ StratifiedMesh read_medit(const std::string& path) {
     auto count_of = [&](const std::string& section) {
       const long long n = tok.integer("the record count of " + section);
       if (n < 0 || n > 500000000) tok.fail(section + " has an impossible record count " + std::to_string(n));
+      // A record is at least one number and a separator per field.
+      require_count_fits(n, 2 * min_fields(section), bytes, path, path + " " + section, section + " records");
       return static_cast<size_t>(n);
     };
     auto index = [&](const std::string& section, size_t record) {

@@ -15,8 +15,11 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 
+#include "psc/claimed_count.h"
 #include "psc/errors.h"
 #include "psc/mesh_formats.h"
 
@@ -35,6 +38,29 @@ class ErrorCatcher : public vtkCommand {
   bool failed = false;
   std::string message;
 };
+
+// The counts a .vtu's <Piece> elements claim, checked against the file's
+// size before VTK allocates from them. Even compressed, a point (three
+// doubles) or a cell takes more than a thousandth of a byte: zlib, LZ4 and
+// LZMA do not reach a ratio of 1000 on real coordinates and connectivity.
+void require_vtu_counts_fit(const std::string& path) {
+  const std::uintmax_t bytes = file_bytes(path);
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 20, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  for (const char* attribute : {"NumberOfPoints=\"", "NumberOfCells=\""})
+    for (size_t at = head.find(attribute); at != std::string::npos; at = head.find(attribute, at + 1)) {
+      const long long claimed = std::atoll(head.c_str() + at + std::strlen(attribute));
+      const std::string what = attribute[8] == 'P' ? "points" : "cells";
+      if (claimed < 0) throw InputError("vtu-syntax", path, path + ": a negative count of " + what);
+      if (bytes > 0 && static_cast<std::uintmax_t>(claimed) / 1000 > bytes)
+        throw InputError("claimed-count", path,
+                         path + ": a <Piece> claims " + std::to_string(claimed) + " " + what + ", but the file's " +
+                             std::to_string(bytes) + " bytes cannot hold more than " + std::to_string(1000 * bytes) +
+                             ", even compressed [claimed-count]");
+    }
+}
 
 vtkSmartPointer<vtkIntArray> int_array(const char* name, vtkIdType n) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
@@ -108,11 +134,16 @@ StratifiedMesh read_vtu(const std::string& path) {
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw InputError("file-empty", path, path + ": the file is empty");
   }
+  require_vtu_counts_fit(path);
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   vtkNew<ErrorCatcher> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->SetFileName(path.c_str());
-  reader->Update();
+  try {
+    reader->Update();
+  } catch (const std::bad_alloc&) {
+    throw InputError("claimed-count", path, path + ": the counts it claims need more memory than there is [claimed-count]");
+  }
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (errors->failed || !grid)
     throw InputError("vtu-syntax", path, path + ": not a readable VTK unstructured grid" +

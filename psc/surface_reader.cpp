@@ -8,6 +8,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
+#include "psc/claimed_count.h"
 #include "psc/errors.h"
 
 namespace delpsc {
@@ -37,6 +38,11 @@ class OffParser {
     }
     if (nv < 0 || nf < 0 || nv > 100000000 || nf > 100000000)
       fail("impossible counts: " + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces");
+    // "0 0 0\n" and "3 0 1 2\n": the shortest vertex and face records.
+    const std::uintmax_t bytes = file_bytes(path_);
+    const std::string where = path_ + " line " + std::to_string(line_);
+    require_count_fits(nv, 6, bytes, path_, where, "vertices");
+    require_count_fits(nf, 8, bytes, path_, where, "faces");
     TriangleSoup soup;
     soup.points.reserve(nv);
     for (long long i = 0; i < nv; ++i) {
