@@ -28,11 +28,14 @@ void add_bench_command(CLI::App& app, Action& action) {
   sub->add_option("--manifest", options->manifest, "corpus manifest")->capture_default_str();
   sub->add_option("--lambda-rel", options->lambda_rel, "size bounds (fractions of the diagonal); several = a sweep")
       ->delimiter(',')
+      ->check(CLI::Range(1e-6, 10.0))
       ->capture_default_str();
-  sub->add_option("--rho", options->rho, "radius-edge bound for every tool")->capture_default_str();
+  sub->add_option("--rho", options->rho, "radius-edge bound for every tool")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0001, 100.0));
   sub->add_option("--repeats", options->repeats, "runs per measurement (medians)")->capture_default_str()->check(CLI::Range(1, 50));
   sub->add_option("--tools", options->tools, bench_tool_list())->delimiter(',')->capture_default_str();
-  sub->add_option("--time-limit", options->time_limit_s, "seconds per run")->capture_default_str();
+  sub->add_option("--time-limit", options->time_limit_s, "seconds per run")->capture_default_str()->check(CLI::PositiveNumber);
   sub->add_option("--cad-dir", options->cad_dir, "the extracted libcgal-demo models")->capture_default_str();
   auto* no_verify = sub->add_flag("--no-verify", "skip the checkers");
   sub->callback([&action, options, no_verify] {

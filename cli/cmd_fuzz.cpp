@@ -248,7 +248,9 @@ void add_fuzz_command(CLI::App& app, Action& action) {
                   "property certify: further halvings of lambda after the finest, until every check passes")
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
-  sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")->capture_default_str();
+  sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--case", args->case_number, "run only case N of the campaign, in this process (internal)")
       ->group("");
   sub->add_option("--shrink-seconds", args->shrink_seconds, "time a failing case may spend shrinking (internal)")

@@ -103,7 +103,9 @@ void add_peer_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(1.0001, 100.0));
   sub->add_option("--angle", args->angle, "feature angle (degrees)")->capture_default_str()->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--time-limit", args->time_limit, "seconds before TetGen is killed")->capture_default_str();
+  sub->add_option("--time-limit", args->time_limit, "seconds before TetGen is killed")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--report", args->report, "write a JSON run report (tool, switches, seconds, peak memory, counts)");
   sub->callback([&action, args] { action = [args] { return run_peer(*args); }; });
 }

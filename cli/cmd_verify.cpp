@@ -97,13 +97,20 @@ void add_verify_command(CLI::App& app, Action& action) {
                   "every check's verdict and figures; exit 1 on any difference");
   sub->add_option("--tolerance", args->options.tolerance_rel,
                   "a vertex lies on an element within this fraction of the bounding-box diagonal")
-      ->capture_default_str();
-  sub->add_option("--max-findings", args->options.max_findings, "findings listed per check")->capture_default_str();
-  sub->add_option("--max-radius-edge", args->options.quality.max_radius_edge, "quality: fail above (0 = off)");
-  sub->add_option("--min-dihedral", args->options.quality.min_dihedral_deg, "quality: fail below, degrees (0 = off)");
-  sub->add_option("--min-angle", args->options.quality.min_triangle_angle_deg, "quality: fail below, degrees (0 = off)");
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--max-findings", args->options.max_findings, "findings listed per check")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-radius-edge", args->options.quality.max_radius_edge, "quality: fail above (0 = off)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--min-dihedral", args->options.quality.min_dihedral_deg, "quality: fail below, degrees (0 = off)")
+      ->check(CLI::Range(0.0, 180.0));
+  sub->add_option("--min-angle", args->options.quality.min_triangle_angle_deg, "quality: fail below, degrees (0 = off)")
+      ->check(CLI::Range(0.0, 180.0));
   sub->add_option("--max-hausdorff", args->options.quality.max_hausdorff_rel,
-                  "quality: fail above, fraction of the diagonal (0 = off)");
+                  "quality: fail above, fraction of the diagonal (0 = off)")
+      ->check(CLI::NonNegativeNumber);
   sub->callback([&action, args] { action = [args] { return run_verify(*args); }; });
 }
 

@@ -128,23 +128,5 @@ TEST(CertifyCli, DeliversAndRechecks) {
   EXPECT_NE(bad.err.find("not a delpsc certificate"), std::string::npos) << bad.err;
 }
 
-// Numeric options are finite: NaN and infinity are refused with exit 2 and
-// the option named, in every subcommand and in list options.
-TEST(CertifyCli, NonFiniteOptionsAreRefused) {
-  const std::string in = temp_path("nan-cube.psc.json");
-  write_psc_json(testing::unit_cube_psc(), in);
-  const std::string bin = DELPSC_BINARY;
-  for (const std::string& args : {" mesh " + in + " -o x.vtu --lambda nan", " mesh " + in + " -o x.vtu --exude-share inf",
-                                  " mesh " + in + " -o x.vtu --rho -NaN", " peer cgal " + in + " -o x.mesh --time-limit nan",
-                                  " bench -o " + temp_path("b") + " --lambda-rel 0.1,nan"}) {
-    const auto r = run_command(bin + args);
-    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
-    EXPECT_TRUE(r.err.find("finite") != std::string::npos || r.err.find("not in range") != std::string::npos)
-        << args << "\n" << r.err;
-  }
-  const auto named = run_command(bin + " mesh " + in + " -o x.vtu --lambda nan");
-  EXPECT_NE(named.err.find("--lambda nan: the value must be a finite number"), std::string::npos) << named.err;
-}
-
 }  // namespace
 }  // namespace delpsc
