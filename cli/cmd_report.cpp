@@ -1,12 +1,17 @@
 // `delpsc report [--tags T] [--shard i/n] [--fuzz-minutes M] -o reports/<date>/`
 // `delpsc report merge DIR... -o OUT`
+// `delpsc report --slurm N [--partition P] [--account A] [--wait] -o OUT`
+// `delpsc report history DIR`
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
 #include "psc/errors.h"
 #include "reports/manifest.h"
+#include "reports/history.h"
 #include "reports/report.h"
+#include "reports/run_files.h"
+#include "reports/slurm.h"
 
 namespace delpsc::cli {
 namespace {
@@ -17,6 +22,9 @@ struct ReportArgs {
   bool no_pictures = false;
   std::vector<std::string> merge_dirs;
   std::string merge_out;
+  std::string history_dir;
+  int slurm_tasks = 0;
+  SlurmReport slurm;
 };
 
 int print_summary(const nlohmann::json& results, const std::string& dir) {
@@ -39,6 +47,50 @@ int run_report_command(ReportArgs args) {
   args.options.render = !args.no_pictures;
   if (args.options.out_dir.empty()) throw InputError("usage", "-o", "delpsc report needs -o DIR (e.g. reports/2026-12-12)");
   return print_summary(run_report(args.options), args.options.out_dir);
+}
+
+// The shards get the same selection as a local run would.
+std::vector<std::string> shard_args(const ReportArgs& a) {
+  std::vector<std::string> out = {"--manifest", a.options.manifest, "--cad-dir", a.options.cad_dir};
+  auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+    return s;
+  };
+  if (!a.options.tags.empty()) out.insert(out.end(), {"--tags", joined(a.options.tags)});
+  if (!a.options.cases.empty()) out.insert(out.end(), {"--cases", joined(a.options.cases)});
+  if (a.no_pictures) out.push_back("--no-pictures");
+  return out;
+}
+
+int run_slurm_command(ReportArgs args) {
+  if (args.options.out_dir.empty()) throw InputError("usage", "-o", "delpsc report --slurm needs -o DIR");
+  if (args.options.fuzz_minutes > 0 || args.shard != "1/1")
+    throw InputError("usage", "--slurm", "--slurm makes its own shards and runs no fuzz campaign (run `delpsc fuzz "
+                                         "--shard i/n` as its own array)");
+  SlurmReport& job = args.slurm;
+  job.tasks = args.slurm_tasks;
+  job.out_dir = args.options.out_dir;
+  job.delpsc_binary = self_executable();
+  job.cpus_per_task = args.options.jobs;
+  job.shard_args = shard_args(args);
+  const SlurmSubmitted s = submit_slurm_report(job);
+  std::cout << "report: submitted shard array " << s.array_job << " (" << job.tasks << " tasks) and merge job "
+            << s.merge_job << "; scripts and logs in " << job.out_dir << "/slurm/\n";
+  if (!job.wait) return kExitOk;
+  const nlohmann::json merged = read_json_file(job.out_dir + "/results.json");
+  if (s.merge_exit < 0 || s.merge_exit == kExitBadInput || s.merge_exit == kExitInternal || merged.is_null() || !merged.contains("summary")) {
+    std::cerr << "report: the merge job exited " << s.merge_exit << " (see " << job.out_dir << "/slurm/merge.out)\n";
+    return kExitInternal;
+  }
+  return print_summary(merged, job.out_dir);
+}
+
+int run_history_command(const ReportArgs& args) {
+  const nlohmann::json h = rebuild_history(args.history_dir);
+  std::cout << "report history: " << h["nights"].size() << " nights\n  " << args.history_dir << "/history.html\n  "
+            << args.history_dir << "/history.json\n";
+  return kExitOk;
 }
 
 int run_merge_command(const ReportArgs& args) {
@@ -66,13 +118,29 @@ void add_report_command(CLI::App& app, Action& action) {
   sub->add_option("--jobs", args->options.jobs, "cases run at once")->capture_default_str()->check(CLI::Range(1, 64));
   sub->add_option("--cad-dir", args->options.cad_dir, "the extracted libcgal-demo models")->capture_default_str();
   sub->add_flag("--no-pictures", args->no_pictures, "skip the VTK pictures");
+  sub->add_option("--slurm", args->slurm_tasks,
+                  "submit the report to Slurm as an N-task job array (one shard each, --jobs CPUs a task) and a "
+                  "merge job into -o; -o, the manifest and the CAD models must be on a folder every node sees")
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--partition", args->slurm.partition, "with --slurm: the Slurm partition");
+  sub->add_option("--account", args->slurm.account, "with --slurm: the Slurm account charged");
+  sub->add_option("--sbatch-args", args->slurm.sbatch_args, "with --slurm: more sbatch options, e.g. --time=2:00:00")
+      ->delimiter(' ')
+      ->allow_extra_args(false);
+  sub->add_flag("--wait", args->slurm.wait, "with --slurm: wait for the merge job and print the merged summary");
 
   CLI::App* merge = sub->add_subcommand("merge", "Join the results of several shards into one report");
   merge->add_option("dirs", args->merge_dirs, "shard report folders")->required();
   merge->add_option("-o,--output", args->merge_out, "merged report folder")->required();
 
-  sub->callback([&action, args, merge] {
+  CLI::App* history = sub->add_subcommand(
+      "history", "Rebuild DIR/history.json and DIR/history.html from the nights' DIR/*/results.json");
+  history->add_option("dir", args->history_dir, "the folder holding one report folder per night")->required();
+
+  sub->callback([&action, args, merge, history] {
     if (merge->parsed()) action = [args] { return run_merge_command(*args); };
+    else if (history->parsed()) action = [args] { return run_history_command(*args); };
+    else if (args->slurm_tasks > 0) action = [args] { return run_slurm_command(*args); };
     else action = [args] { return run_report_command(*args); };
   });
 }

@@ -21,6 +21,7 @@
 #include "psc/errors.h"
 #include "reports/run_files.h"
 #include "reports/case_runner.h"
+#include "reports/history.h"
 #include "reports/html_report.h"
 #include "reports/manifest.h"
 
@@ -73,9 +74,18 @@ json versions() {
   return {{"delpsc", delpsc_version()}, {"cgal", CGAL_VERSION_STR}, {"tetgen", tetgen}};
 }
 
-void write_results(const json& results, const std::string& dir, const json& comparison) {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// A whole night (not a shard's slice) also joins the history beside it.
+void write_results(const json& results, const std::string& dir, const json& comparison, bool whole) {
   write_text_atomically(dir + "/results.json", results.dump(1) + "\n");
   write_html_report(results, comparison, dir);
+  if (whole) {
+    const NightPlace place = night_place(dir);
+    update_history(place.parent, place.night, results);
+  }
 }
 
 }  // namespace
@@ -105,6 +115,7 @@ json run_report(const ReportOptions& options) {
     cases = named;
   }
   make_dirs(options.out_dir + "/cases");
+  const auto start = std::chrono::steady_clock::now();
 
   RunContext ctx;
   ctx.delpsc_binary = options.delpsc_binary.empty() ? self_executable() : options.delpsc_binary;
@@ -158,7 +169,9 @@ json run_report(const ReportOptions& options) {
     if (r.outcome != ChildResult::Outcome::Exited || r.exit_code > 1) results["fuzz"]["stderr"] = r.err.substr(0, 1000);
   }
   results["summary"] = verdict_summary(results["cases"]);
-  write_results(results, options.out_dir, compare_results(results, previous_results(options.out_dir)));
+  results["wall_seconds"] = seconds_since(start);
+  const bool whole = options.shard[0] == 1 && options.shard[1] == 1;
+  write_results(results, options.out_dir, compare_results(results, previous_results(options.out_dir)), whole);
   return results;
 }
 
@@ -166,11 +179,13 @@ json merge_reports(const std::vector<std::string>& shard_dirs, const std::string
   make_dirs(out_dir + "/cases");
   json merged = {{"format", "delpsc-report"}, {"version", 1}, {"created", now_text()}, {"cases", json::array()}};
   json shards = json::array();
+  double wall = 0;
   for (const std::string& dir : shard_dirs) {
     const json part = read_json_file(dir + "/results.json");
     if (part.is_null()) throw InputError("report-merge", dir, dir + " holds no readable results.json");
     if (!merged.contains("versions")) merged["versions"] = part.value("versions", json::object());
     shards.push_back(part.value("selection", json::object()));
+    wall = std::max(wall, part.value("wall_seconds", 0.0));
     for (const json& c : part["cases"]) {
       merged["cases"].push_back(c);
       // Pictures live in cases/<id>/: copy them beside the merged pages.
@@ -191,7 +206,9 @@ json merge_reports(const std::vector<std::string>& shard_dirs, const std::string
   merged["cases"] = all;
   merged["selection"] = {{"merged_from", shards}};
   merged["summary"] = verdict_summary(merged["cases"]);
-  write_results(merged, out_dir, compare_results(merged, previous_results(out_dir)));
+  // The shards ran side by side: the night took as long as the slowest.
+  if (wall > 0) merged["wall_seconds"] = wall;
+  write_results(merged, out_dir, compare_results(merged, previous_results(out_dir)), true);
   return merged;
 }
 

@@ -20,9 +20,11 @@ cd "$(dirname "$0")/.."
 #   chromium            the report page is checked in a headless browser
 #   libssl-dev          SHA-256 (OpenSSL's libcrypto) for the certificates of delpsc mesh --certify
 #   cmake g++ make      the build
+#   slurmctld slurmd slurm-client munge  a single-node Slurm for the sharded report's test (ctest -L slurm)
 PACKAGES=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcgal-demo
   tetgen libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
-  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev libssl-dev xvfb xauth libgl1-mesa-dri chromium)
+  libphat-dev libgudhi-dev libeigen3-dev libtbb-dev libssl-dev xvfb xauth libgl1-mesa-dri chromium
+  slurmctld slurmd slurm-client munge)
 
 missing=()
 for p in "${PACKAGES[@]}"; do
