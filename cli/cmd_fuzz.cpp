@@ -5,7 +5,10 @@
 // and written to DIR (corpus/regression) as .psc.json + .case.json, then added
 // to the corpus manifest as a regression case.
 // `delpsc fuzz --replay FILE.case.json...` judges kept counterexamples again.
+// `delpsc fuzz --shard i/n --summary FILE` runs the cases i-1, i-1+n, ... of a
+// campaign (an array task); `delpsc fuzz --merge FILE...` joins the shards.
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -20,10 +23,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/fuzz_summary.h"
 #include "fuzz/counterexample.h"
 #include "fuzz/fuzz.h"
 #include "harness/child_process.h"
 #include "psc/errors.h"
+#include "reports/manifest.h"
 
 namespace delpsc::cli {
 namespace {
@@ -36,6 +41,9 @@ struct FuzzArgs {
   bool no_manifest = false;
   std::vector<std::string> replay;
   std::vector<std::string> keep;
+  std::string shard = "1/1";
+  std::string summary;              // write the campaign's figures here (JSON)
+  std::vector<std::string> merge;   // summaries of shards to join
   std::string families;
   std::uint64_t seed = 1;
   double lambda_rel = 0.2;
@@ -88,25 +96,57 @@ int run_one(const FuzzArgs& a) {
   return kExitOk;
 }
 
-int run_campaign(const FuzzArgs& a) {
-  const FuzzOptions o = options_of(a);  // checks --families before starting
+void check_manifest(const FuzzArgs& a) {
   if (!a.no_manifest && !std::ifstream(a.manifest))
     throw InputError("file-readable", a.manifest,
                      "cannot open the corpus manifest " + a.manifest + " (give --manifest PATH or --no-manifest)");
+}
+
+// Prints the summary and its counterexamples; a shard of several leaves the
+// manifest to the merge (array tasks writing one manifest at once would race).
+int finish(const FuzzSummary& sum, const FuzzArgs& a, bool add_to_corpus) {
+  print_figures(sum, std::cout);
+  if (!a.summary.empty()) {
+    std::ofstream out(a.summary);
+    out << to_json(sum).dump(1) << "\n";
+    if (!out) throw InputError("file-writable", a.summary, "cannot write the summary " + a.summary);
+  }
+  for (const auto& p : sum.paths) {
+    std::cout << "  counterexample: " << p;
+    if (add_to_corpus) std::cout << (add_to_manifest(p, a.manifest) ? " (added to " : " (already in ") << a.manifest << ")";
+    std::cout << "\n";
+  }
+  if (!sum.paths.empty())
+    std::cout << (!add_to_corpus ? "  keep one as a regression case with `delpsc fuzz --keep FILE.case.json`\n"
+                                 : "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test "
+                                   "once committed)\n");
+  if (sum.failed > 0) return kExitCheckFailed;
+  return sum.undecided > 0 ? kExitUndecided : kExitOk;
+}
+
+int run_campaign(const FuzzArgs& a) {
+  const FuzzOptions o = options_of(a);  // checks --families before starting
+  const std::array<int, 2> shard = parse_shard(a.shard);
+  const bool whole = shard[1] == 1;
+  if (whole) check_manifest(a);
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   const auto start = std::chrono::steady_clock::now();
   const double budget_s = a.minutes * 60;
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::atomic<long> next{0};
   std::mutex mu;
-  long tried = 0, failed_cases = 0, undecided_cases = 0;
-  std::map<std::string, int> by_property, undecided_by_property;
-  std::map<std::string, int> by_family;
-  std::vector<std::string> paths;
+  FuzzSummary sum;
+  long& tried = sum.tried;
+  long& failed_cases = sum.failed;
+  long& undecided_cases = sum.undecided;
+  auto& by_property = sum.by_property;
+  auto& undecided_by_property = sum.undecided_by_property;
+  auto& by_family = sum.by_family;
+  std::vector<std::string>& paths = sum.paths;
 
   auto worker = [&] {
     while (elapsed() < budget_s) {
-      const long n = next++;
+      const long n = (shard[0] - 1) + shard[1] * next++;  // this shard's slice of the case numbers
       std::vector<std::string> argv = {"/proc/self/exe", "fuzz", "--case", std::to_string(n),
                                        "--seed", std::to_string(a.seed), "--out", a.out,
                                        "--lambda-rel", std::to_string(a.lambda_rel), "--halvings",
@@ -156,32 +196,27 @@ int run_campaign(const FuzzArgs& a) {
   for (int i = 0; i < jobs; ++i) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
 
-  const double minutes = elapsed() / 60;
-  std::cout << "delpsc fuzz: " << tried << " cases in " << std::fixed << std::setprecision(1) << minutes
-            << " min with " << jobs << " jobs (" << std::setprecision(1) << (minutes > 0 ? tried / minutes : 0)
-            << " cases/min), " << failed_cases << " failing, " << undecided_cases << " undecided\n";
-  std::cout << "  cases by family:";
-  for (const auto& [f, n] : by_family) std::cout << " " << f << "=" << n;
-  std::cout << "\n  failures by property:";
-  if (by_property.empty()) std::cout << " none";
-  for (const auto& [p, n] : by_property) std::cout << " " << p << "=" << n;
-  std::cout << "\n  undecided by property:";
-  if (undecided_by_property.empty()) std::cout << " none";
-  for (const auto& [p, n] : undecided_by_property) std::cout << " " << p << "=" << n;
-  std::cout << "\n";
+  sum.minutes = elapsed() / 60;
+  sum.jobs = jobs;
   std::sort(paths.begin(), paths.end());
   paths.erase(std::unique(paths.begin(), paths.end()), paths.end());
-  for (const auto& p : paths) {
-    std::cout << "  counterexample: " << p;
-    if (!a.no_manifest) std::cout << (add_to_manifest(p, a.manifest) ? " (added to " : " (already in ") << a.manifest << ")";
-    std::cout << "\n";
+  return finish(sum, a, whole && !a.no_manifest);
+}
+
+// Joins the summaries of a campaign's shards; the counterexamples they kept
+// (in the shared --out) join the manifest here, once.
+int run_merge(const FuzzArgs& a) {
+  check_manifest(a);
+  FuzzSummary total;
+  for (const std::string& path : a.merge) {
+    std::ifstream in(path);
+    try {
+      merge_into(total, fuzz_summary_of(nlohmann::json::parse(in)));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError("fuzz-summary", path, path + " is not a fuzz summary (" + e.what() + ")");
+    }
   }
-  if (!paths.empty())
-    std::cout << (a.no_manifest ? "  keep one as a regression case with `delpsc fuzz --keep FILE.case.json`\n"
-                                : "  each is judged again by `delpsc fuzz --replay FILE.case.json` (a ctest test "
-                                  "once committed)\n");
-  if (failed_cases > 0) return kExitCheckFailed;
-  return undecided_cases > 0 ? kExitUndecided : kExitOk;
+  return finish(total, a, !a.no_manifest);
 }
 
 // Copies counterexamples found elsewhere (by the ctest properties) into the
@@ -251,6 +286,15 @@ void add_fuzz_command(CLI::App& app, Action& action) {
   sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--shard", args->shard,
+                  "run slice i of n (i/n) of the campaign's case numbers, for job arrays; the manifest is left to "
+                  "--merge")
+      ->capture_default_str();
+  sub->add_option("--summary", args->summary, "also write the campaign's figures to this JSON file");
+  sub->add_option("--merge", args->merge,
+                  "join the --summary files of a campaign's shards into one summary and add their counterexamples "
+                  "to --manifest")
+      ->check(CLI::ExistingFile);
   sub->add_option("--case", args->case_number, "run only case N of the campaign, in this process (internal)")
       ->group("");
   sub->add_option("--shrink-seconds", args->shrink_seconds, "time a failing case may spend shrinking (internal)")
@@ -259,6 +303,7 @@ void add_fuzz_command(CLI::App& app, Action& action) {
     action = [args] {
       if (!args->replay.empty()) return run_replay(*args);
       if (!args->keep.empty()) return run_keep(*args);
+      if (!args->merge.empty()) return run_merge(*args);
       return args->case_number >= 0 ? run_one(*args) : run_campaign(*args);
     };
   });

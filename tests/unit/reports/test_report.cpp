@@ -56,6 +56,11 @@ TEST(Report, CrashAndHangAreOutcomesAndTheRestCompletes) {
   EXPECT_NE(index.find("crasher"), std::string::npos);
   EXPECT_TRUE(std::ifstream(root + "/2026-12-12/cases/hanger-coarse.html").good());
   EXPECT_EQ(json::parse(testing::slurp(root + "/2026-12-12/results.json"))["cases"].size(), 3u);
+  // The night joined the history in the parent folder.
+  const json history = json::parse(testing::slurp(root + "/history.json"));
+  ASSERT_EQ(history["nights"].size(), 1u);
+  EXPECT_EQ(history["nights"][0]["night"], "2026-12-12");
+  EXPECT_EQ(history["nights"][0]["counts"]["crash"], 1);
 }
 
 TEST(Report, ComparesWithThePreviousReportBesideIt) {
@@ -84,6 +89,10 @@ TEST(Report, ShardsMergeIntoTheWholeReport) {
   EXPECT_EQ(merged["cases"][0]["id"], "box-cgal-coarse");  // sorted by id
   EXPECT_EQ(merged["summary"]["crash"], 1);
   EXPECT_TRUE(std::ifstream(root + "/all/index.html").good());
+  // Only the merged night is history; a shard's slice is not.
+  const json history = json::parse(testing::slurp(root + "/history.json"));
+  ASSERT_EQ(history["nights"].size(), 1u);
+  EXPECT_EQ(history["nights"][0]["night"], "all");
 }
 
 }  // namespace
