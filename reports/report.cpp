@@ -171,7 +171,9 @@ json run_report(const ReportOptions& options) {
   results["summary"] = verdict_summary(results["cases"]);
   results["wall_seconds"] = seconds_since(start);
   const bool whole = options.shard[0] == 1 && options.shard[1] == 1;
-  write_results(results, options.out_dir, compare_results(results, previous_results(options.out_dir)), whole);
+  // A shard's neighbours are other slices, not an earlier night: no comparison.
+  const json previous = whole ? previous_results(options.out_dir) : json(nullptr);
+  write_results(results, options.out_dir, compare_results(results, previous), whole);
   return results;
 }
 

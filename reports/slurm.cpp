@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -87,6 +88,8 @@ SlurmSubmitted submit_slurm_report(const SlurmReport& job) {
   merge << "exec " << quoted(job.delpsc_binary) << " report merge";
   for (int i = 1; i <= job.tasks; ++i) merge << " " << quoted(out + "/shards/" + std::to_string(i));
   merge << " -o " << quoted(out);
+  // A shard that dies before writing must not leave an older night's slice to merge.
+  for (int i = 1; i <= job.tasks; ++i) std::remove((out + "/shards/" + std::to_string(i) + "/results.json").c_str());
   write_text_atomically(dir + "/shard.sh", script(shard.str()));
   write_text_atomically(dir + "/merge.sh", script(merge.str()));
 
