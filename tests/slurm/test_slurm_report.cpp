@@ -49,7 +49,7 @@ TEST_F(SlurmReport, FourShardsMergeToTheLocalVerdicts) {
   const auto local = testing::run_command(std::string(DELPSC_BINARY) + " report --jobs 2" + kSelection + " -o " +
                                           work + "/local/night");
   ASSERT_LE(local.exit_code, 1) << local.err;
-  const auto slurm = testing::run_command(std::string(DELPSC_BINARY) + " report --slurm 4 --jobs 1 --wait" +
+  const auto slurm = testing::run_command(std::string(DELPSC_BINARY) + " report --slurm 4 --jobs 1 --wait --sbatch-args \"--time=10:00 --nice=0\"" +
                                           kSelection + " -o " + work + "/slurm/night");
   ASSERT_EQ(slurm.exit_code, local.exit_code) << slurm.out << slurm.err;
   EXPECT_NE(slurm.out.find("submitted shard array"), std::string::npos) << slurm.out;
