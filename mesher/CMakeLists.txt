@@ -6,6 +6,7 @@ add_library(delpsc_mesher
   restricted_surface.cpp
   mesh2.cpp
   mesh3.cpp
+  surface_slivers.cpp
   sliver_exudation.cpp
   output.cpp
   protection.cpp

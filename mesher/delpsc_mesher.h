@@ -83,10 +83,12 @@ struct MeshStats {
   long exude_pumps = 0;        // weights pumped (moves made)
   long exude_rejected = 0;     // best moves refused: a restricted facet would change
   long exude_surface_changes = 0;  // moves that changed a restricted facet after all (a bug if not 0)
-  long exude_timed_out = 0;    // 1: stopped by its time share (output then machine-dependent)
+  long exude_timed_out = 0;
+  long surface_sliver_points = 0;  // surface points inserted to unfold slivers flat on the surface
+  long surface_sliver_rounds = 0;  // rounds of that (each followed by Mesh2Complex and Mesh3Complex)    // 1: stopped by its time share (output then machine-dependent)
   // seconds_setup: incidences and the AABB trees of the input.
   double seconds_setup = 0, seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
-         seconds_exude = 0, seconds_output = 0;
+         seconds_surface_slivers = 0, seconds_exude = 0, seconds_output = 0;
 };
 
 struct MeshResult {

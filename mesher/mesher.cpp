@@ -9,6 +9,10 @@
 namespace delpsc {
 namespace mesher {
 
+// Rounds of surface points for slivers flat on the surface: each round's
+// points may leave a few new ones; two rounds take nearly all.
+constexpr int kSurfaceSliverRounds = 3;
+
 Mesher::Mesher(const Psc& psc, const MeshParameters& params)
     : psc_(psc),
       params_(params),
@@ -79,6 +83,24 @@ bool Mesher::out_of_budget() {
   return false;
 }
 
+// Mesh3Complex, and Mesh2Complex again where an orthocenter changed the
+// surface after all (then relabelled).
+template <class Lap>
+bool Mesher::volume(Lap& lap) {
+  MeshStats& stats = result_.stats;
+  bool ok = true;
+  for (int round = 0; ok && round < 4; ++round) {
+    bool changed = false;
+    ok = mesh3(&changed);
+    stats.seconds_volume += lap();
+    if (!ok || !changed) break;
+    ok = mesh2();
+    stats.seconds_surface += lap();
+    if (ok) label_cells();
+  }
+  return ok;
+}
+
 MeshResult Mesher::run() {
   auto t0 = Clock::now();
   MeshStats& stats = result_.stats;
@@ -102,15 +124,17 @@ MeshResult Mesher::run() {
     ok = mesh2();
     for (int round = 0; ok && round < 1000 && seed_empty_patches() > 0; ++round) ok = mesh2();
     stats.seconds_surface += lap();
-    for (int round = 0; ok && !params_.surface_only && round < 4; ++round) {
-      bool changed = false;
-      ok = mesh3(&changed);
-      stats.seconds_volume += lap();
-      if (!ok || !changed) break;
-      // An orthocenter changed the surface after all: repair it, relabel.
+    if (!params_.surface_only) ok = ok && volume(lap);
+    // Slivers flat on the surface get surface points, then the surface and
+    // the volume are refined again.
+    for (int round = 0; ok && !params_.surface_only && params_.exude && round < kSurfaceSliverRounds; ++round) {
+      const int n = refine_surface_slivers(params_.criteria.sliver_bound);
+      stats.seconds_surface_slivers += lap();
+      if (n == 0) break;
+      ++stats.surface_sliver_rounds;
       ok = mesh2();
       stats.seconds_surface += lap();
-      if (ok) label_cells();
+      ok = ok && volume(lap);
     }
   }
   if (ok && !params_.surface_only && params_.exude) {

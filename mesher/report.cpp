@@ -81,15 +81,19 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"pumps", s.exude_pumps},
         {"rejected", s.exude_rejected},
         {"surface_changes", s.exude_surface_changes},
-        {"timed_out", s.exude_timed_out != 0}}},
+        {"timed_out", s.exude_timed_out != 0},
+        {"surface_points", s.surface_sliver_points},
+        {"surface_rounds", s.surface_sliver_rounds}}},
       {"seconds",
        {{"setup", s.seconds_setup},
         {"protection", s.seconds_protection},
         {"surface", s.seconds_surface},
         {"volume", s.seconds_volume},
+        {"surface_slivers", s.seconds_surface_slivers},
         {"exude", s.seconds_exude},
         {"output", s.seconds_output},
-        {"total", s.seconds_setup + s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_exude + s.seconds_output}}},
+        {"total", s.seconds_setup + s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_surface_slivers +
+                       s.seconds_exude + s.seconds_output}}},
       {"peak_memory_mib", peak_memory_mib()}};
 }
 

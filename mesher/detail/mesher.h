@@ -4,6 +4,7 @@
 //   restricted_surface.cpp  restricted facets, their hits and the umbrellas
 //   mesh2.cpp               Mesh2Complex (Disk Condition, size, ball refinement)
 //   mesh3.cpp               Mesh3Complex (labels, orthocenters of skinny tets)
+//   surface_slivers.cpp     surface points that unfold slivers flat on the surface
 //   sliver_exudation.cpp    weight pumping that keeps the restricted facets
 //   output.cpp              the stratified mesh
 //   mesher.cpp              construction, budgets and the pipeline (run)
@@ -34,10 +35,18 @@ class Mesher {
   MeshResult run();
 
  private:
+  // A restricted facet's hits, with a cell holding it (restricted_).
+  struct Entry {
+    Hits hits;
+    CH cell;
+  };
+
   // --- budgets and progress (mesher.cpp)
   bool out_of_budget();
   double seconds() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   void build_vertex_traits();
+  template <class Lap>
+  bool volume(Lap& lap);  // Mesh3Complex, with the surface repaired where it changed
 
   // --- the triangulation (triangulation.cpp)
   void rebuild(const std::vector<VertexRecord>& keep);
@@ -137,6 +146,14 @@ class Mesher {
   void pump(int v, double radius, const PumpZone& zone);
   void label_star();  // star_
 
+  // --- slivers flat on the surface (surface_slivers.cpp)
+  using CellFacets = std::vector<std::pair<int, const Entry*>>;  // (facet index, entry)
+  CellFacets restricted_facets_of(CH c) const;
+  // Inserts the surface Delaunay ball centres of restricted facets of the
+  // tets below `bound` degrees that two facets of one patch fold over.
+  // Returns how many points were inserted.
+  int refine_surface_slivers(double bound);
+
   // --- output (output.cpp)
   void output();
   void release_refinement();
@@ -176,10 +193,6 @@ class Mesher {
   // Restricted facets by vertex ids, with a cell holding the facet (a locate
   // hint). Hashed: nothing iterates it in an order that reaches the output
   // (output() sorts what it collects).
-  struct Entry {
-    Hits hits;
-    CH cell;
-  };
   // noexcept: the table then keeps no hash code in its nodes.
   struct KeyHash {
     size_t operator()(const Key& k) const noexcept {
