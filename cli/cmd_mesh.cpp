@@ -1,5 +1,5 @@
 // `delpsc mesh IN [-o OUT(.vtu|.mesh)] [--lambda L | --lambda-rel R] [--rho RHO]
-//  [--surface-only] [--max-vertices N] [--time-limit S] [--report OUT.json] [--quiet]`
+//  [--facet-angle DEG] [--surface-only] [--max-vertices N] [--time-limit S] [--report OUT.json] [--quiet]`
 #include <unistd.h>
 
 #include <cstdio>
@@ -154,6 +154,10 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "sliver exudation works on tetrahedra with a dihedral angle below this (degrees)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 70.0));
+  sub->add_option("--facet-angle", args->params.criteria.facet_angle,
+                  "refine surface triangles with an angle below this (degrees; 0 = off, up to about 30)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 35.0));
   sub->add_flag("--no-exude", args->no_exude, "no sliver exudation");
   sub->add_option("--exude-share", args->params.budgets.exude_time_share,
                   "sliver exudation stops after this share of the time spent before it")

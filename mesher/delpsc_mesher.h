@@ -32,6 +32,11 @@ struct MeshCriteria {
   // Sliver exudation works on the tetrahedra whose smallest dihedral angle
   // is below this (degrees), the worst first.
   double sliver_bound = 15;
+  // Surface triangle quality on request (0 = off): a restricted triangle
+  // with an angle below this (degrees) is refined like one above lambda,
+  // unless a vertex is weighted (at D1 the balls' spacing and the input's
+  // angles rule). Bounds up to about 30 degrees end (Chew).
+  double facet_angle = 0;
 };
 
 // How the protecting balls are sized (relative to lambda and the diagonal).
@@ -75,7 +80,8 @@ struct MeshStats {
   long inserted_disk = 0;      // points inserted for the Disk Condition
   long inserted_size = 0;      // points inserted for size(t, sigma) > lambda
   long inserted_tet = 0;       // tet orthocenters inserted (Mesh3Complex)
-  long skipped_tet = 0;        // orthocenters skipped (encroachment, near a ball)
+  long skipped_tet = 0;        // orthocenters skipped (near a ball, encroaching near a ball)
+  long inserted_encroached = 0;  // surface points of facets a skinny tet's orthocenter encroached
   long dropped_points = 0;     // refinement points removed by ball refinement
   long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
   long exude_slivers = 0;      // tets below the sliver bound when exudation began

@@ -52,6 +52,18 @@ struct LowerRatio {
 
 }  // namespace
 
+bool Mesher::refine_encroached(const Encroached& enc, CH hint, bool* surface_changed) {
+  const Hit h = *enc.hit;
+  // Near a protecting ball the radius-edge bound is not promised (seed,
+  // section 7), and below the ball floor the run resolves nothing.
+  if (near_protecting_ball(h.x) || enc.size < params_.protection.floor_rel * diag_) return false;
+  if (insert_point(h.x, refinement_record(h.x, 2, h.patch), hint, nullptr) == VH()) return false;
+  *surface_changed = true;
+  ++result_.stats.inserted_encroached;
+  label_star();  // star_: the new point's cells, labelled across unrestricted facets
+  return true;
+}
+
 bool Mesher::mesh3(bool* surface_changed) {
   phase_ = "volume";
   label_cells();
@@ -113,23 +125,37 @@ bool Mesher::mesh3(bool* surface_changed) {
     if (cells.empty()) { skip(); continue; }
     // Encroachment: a restricted triangle inside the cavity is destroyed;
     // one on its boundary changes when o is in its surface Delaunay ball.
-    bool encroach = false;
+    // The largest such triangle is refined instead (its surface point), and
+    // the tetrahedron waits for its turn again.
+    Encroached enc;
     for (const Facet& f : ifacets)
-      if (((f.first->info().maybe_restricted >> f.second) & 1) && finite_facet(f) && restricted_.count(key_of(f))) {
-        encroach = true;
-        break;
+      if (((f.first->info().maybe_restricted >> f.second) & 1) && finite_facet(f)) {
+        const Key k = key_of(f);
+        auto it = restricted_.find(k);
+        if (it != restricted_.end())
+          for (const Hit& h : it->second.hits) enc.offer(k, h, hit_size(k, h));
       }
-    for (size_t i = 0; !encroach && i < bfacets.size(); ++i) {
-      if (!((bfacets[i].first->info().maybe_restricted >> bfacets[i].second) & 1) || !finite_facet(bfacets[i])) continue;
-      const Key k = key_of(bfacets[i]);
+    for (const Facet& f : bfacets) {
+      if (!((f.first->info().maybe_restricted >> f.second) & 1) || !finite_facet(f)) continue;
+      const Key k = key_of(f);
       auto it = restricted_.find(k);
       if (it == restricted_.end()) continue;
       for (const Hit& h : it->second.hits)
-        if (distance(h.x, x) < hit_size(k, h)) encroach = true;
+        if (distance(h.x, x) < hit_size(k, h)) enc.offer(k, h, hit_size(k, h));
     }
+    bool crosses = false;
     for (CH k : cells)
-      if (rt_.is_infinite(k) || k->info().id != label) encroach = true;
-    if (encroach) { skip(); continue; }
+      if (rt_.is_infinite(k) || k->info().id != label) crosses = true;
+    if (enc.hit) {
+      if (refine_encroached(enc, c, surface_changed)) {
+        queue.push(item);  // still there if the cavity missed it
+        for (CH s : star_) consider(s);
+      } else {
+        skip();
+      }
+      continue;
+    }
+    if (crosses) { skip(); continue; }
     insert_in_zone(x, refinement_record(x, 3, label), cells, bfacets.front(), surface_changed);
     ++result_.stats.inserted_tet;
     // star_: v's cells, as insert_in_zone() found them.

@@ -12,6 +12,7 @@ namespace mesher {
 // Rounds of surface points for slivers flat on the surface: each round's
 // points may leave a few new ones; two rounds take nearly all.
 constexpr int kSurfaceSliverRounds = 3;
+constexpr int kVolumeRounds = 8;
 
 Mesher::Mesher(const Psc& psc, const MeshParameters& params)
     : psc_(psc),
@@ -89,7 +90,9 @@ template <class Lap>
 bool Mesher::volume(Lap& lap) {
   MeshStats& stats = result_.stats;
   bool ok = true;
-  for (int round = 0; ok && round < 4; ++round) {
+  // Rounds: encroached facets are refined during Mesh3Complex, so the
+  // surface changes and is repaired between rounds until it stays.
+  for (int round = 0; ok && round < kVolumeRounds; ++round) {
     bool changed = false;
     ok = mesh3(&changed);
     stats.seconds_volume += lap();

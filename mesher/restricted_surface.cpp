@@ -7,6 +7,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "mesher/detail/mesher.h"
+#include "mesher/tet_quality.h"
 
 namespace delpsc::mesher {
 
@@ -84,6 +85,23 @@ Hits Mesher::best_hits(const WP& lowest) const {
   return hits;
 }
 
+// Chew's argument: for a bound below 30 degrees the point inserted (at
+// least size(t) from every vertex, and size(t) >= the circumradius > the
+// shortest edge) makes no shorter edge than the triangle had, so this
+// refinement ends. Not so at a weighted point, whose power distance is
+// below the Euclidean one: refining its triangles crowds the ball (fandisk
+// took 378k points for 4k), so they keep the angles the balls' spacing and
+// the input give them.
+bool Mesher::poorly_shaped(const Key& k, double size) const {
+  const double bound = params_.criteria.facet_angle;
+  if (!(bound > 0)) return false;
+  for (int u : k)
+    if (records_[u].radius > 0) return false;
+  // Refinement stops at the ball floor, the finest scale the run resolves.
+  if (size < params_.protection.floor_rel * diag_) return false;
+  return min_triangle_angle_deg(records_[k[0]].p, records_[k[1]].p, records_[k[2]].p) < bound;
+}
+
 // Recomputes one facet; compares with its old status (when known) to mark
 // the umbrellas that changed.
 void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done) {
@@ -110,7 +128,7 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   if (h.empty()) return;
   for (const Hit& x : h) {
     const double size = hit_size(k, x);
-    if (size > size_bound(x.x)) size_queue_.push({size, k});
+    if (size > size_bound(x.x) || poorly_shaped(k, size)) size_queue_.push({size, k});
   }
   auto it = restricted_.try_emplace(k).first;
   it->second.hits = std::move(h);

@@ -10,8 +10,6 @@
 #include <algorithm>
 #include <map>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 
 #include "mesher/detail/mesher.h"
 #include "mesher/tet_quality.h"
@@ -360,30 +358,6 @@ void Mesher::exude_slivers() {
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c)
     below += c->info().id >= 0 && cell_dihedral(c) < bound;
   result_.stats.exude_remaining = below;
-  if (std::getenv("DELPSC_DEBUG_SLIVERS")) {
-    std::vector<std::pair<double, CH>> worst;
-    for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c)
-      if (c->info().id >= 0 && cell_dihedral(c) < 5) worst.push_back({cell_dihedral(c), c});
-    std::sort(worst.begin(), worst.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    for (size_t i = 0; i < worst.size() && i < 40; ++i) {
-      CH c = worst[i].second;
-      std::fprintf(stderr, "sliver %.3f:", worst[i].first);
-      for (int j = 0; j < 4; ++j) {
-        const VertexRecord& r = records_[c->vertex(j)->info().id];
-        std::fprintf(stderr, " [d%d b%d r%.3g cl%.3g p%d]", r.dim, r.ball, r.radius / lambda_, clearance_from_balls(r.p) / lambda_, (int)pumps[c->vertex(j)->info().id]);
-      }
-      int nres = 0;
-      for (int j = 0; j < 4; ++j) nres += ((c->info().maybe_restricted >> j) & 1) && restricted_.count(key_of(Facet(c, j)));
-      std::fprintf(stderr, " restricted facets %d\n", nres);
-      for (int j = 0; j < 4; ++j) {
-        const Point3& a = records_[c->vertex(j)->info().id].p;
-        std::fprintf(stderr, "   v%d %.6f %.6f %.6f", j, a[0], a[1], a[2]);
-        if (((c->info().maybe_restricted >> j) & 1) && restricted_.count(key_of(Facet(c, j))))
-          for (const Hit& h : restricted_.at(key_of(Facet(c, j))).hits) std::fprintf(stderr, " opp-facet patch %d size %.3g", h.patch, hit_size(key_of(Facet(c, j)), h) / lambda_);
-        std::fprintf(stderr, "\n");
-      }
-    }
-  }
   result_.stats.seconds_exude = seconds() - start;
 }
 

@@ -1,5 +1,5 @@
-// Shape measures of a tetrahedron for the mesher's own decisions (sliver
-// exudation): plain doubles, no CGAL. verify/check_quality.cpp measures the
+// Shape measures of tetrahedra and triangles for the mesher's own decisions
+// (sliver exudation, --facet-angle): plain doubles, no CGAL. verify/check_quality.cpp measures the
 // written mesh independently.
 #pragma once
 
@@ -43,6 +43,19 @@ inline double min_dihedral_deg(const Point3& a, const Point3& b, const Point3& c
       best = std::min(best, 180.0 - std::acos(cosine) * 180.0 / 3.14159265358979323846);
     }
   return best;
+}
+
+// The smallest angle of triangle abc, in degrees (0 for a degenerate one).
+inline double min_triangle_angle_deg(const Point3& a, const Point3& b, const Point3& c) {
+  auto len2 = [](const Point3& p, const Point3& q) {
+    return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+  };
+  std::array<double, 3> e{len2(a, b), len2(b, c), len2(c, a)};
+  std::sort(e.begin(), e.end());
+  // The smallest angle is opposite the shortest edge (law of cosines).
+  if (!(e[0] > 0)) return 0;
+  const double cosine = std::clamp((e[1] + e[2] - e[0]) / (2 * std::sqrt(e[1] * e[2])), -1.0, 1.0);
+  return std::acos(cosine) * 180.0 / 3.14159265358979323846;
 }
 
 }  // namespace delpsc::mesher

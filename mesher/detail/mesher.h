@@ -95,6 +95,9 @@ class Mesher {
   // distance from h.x to the facet's lowest-id vertex (restrict_facet()'s
   // arithmetic, so the same double).
   double hit_size(const Key& k, const Hit& h) const;
+  // --facet-angle: a restricted triangle of unweighted vertices with an
+  // angle below the bound (and a size above the ball floor).
+  bool poorly_shaped(const Key& k, double size) const;
   using OldFacets = std::vector<std::pair<Key, Hits>>;
   void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
   void mark_dirty(int v) {
@@ -119,6 +122,19 @@ class Mesher {
   // --- Mesh3Complex (mesh3.cpp)
   void label_cells();
   bool mesh3(bool* surface_changed);
+  // The restricted facet an orthocenter encroaches: the largest hit offered
+  // (ties: the lowest key).
+  struct Encroached {
+    const Hit* hit = nullptr;
+    Key key{};
+    double size = 0;
+    void offer(const Key& k, const Hit& h, double s) {
+      if (!hit || s > size || (s == size && k < key)) hit = &h, key = k, size = s;
+    }
+  };
+  // Inserts the encroached facet's surface point; false when it lies within
+  // 2r of a protecting ball (the tetrahedron is then given up).
+  bool refine_encroached(const Encroached& enc, CH hint, bool* surface_changed);
 
   // --- sliver exudation (sliver_exudation.cpp)
   struct PumpZone {

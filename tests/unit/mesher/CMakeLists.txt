@@ -23,3 +23,6 @@ delpsc_add_gtest(test_disk_progress LABELS unit
 delpsc_add_gtest(test_sliver_exudation LABELS unit
   SOURCES test_sliver_exudation.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_verify)
+delpsc_add_gtest(test_mesh_quality LABELS unit
+  SOURCES test_mesh_quality.cpp mesh_checks.cpp
+  LIBS delpsc_mesher)
