@@ -129,9 +129,12 @@ MeshResult Mesher::run() {
     stats.seconds_surface += lap();
     if (!params_.surface_only) ok = ok && volume(lap);
     // Slivers flat on the surface get surface points, then the surface and
-    // the volume are refined again.
-    for (int round = 0; ok && !params_.surface_only && params_.exude && round < kSurfaceSliverRounds; ++round) {
-      const int n = refine_surface_slivers(params_.criteria.sliver_bound);
+    // the volume are refined again. Refinement, not exudation: --no-exude
+    // keeps it (so a run without exudation has the same points and
+    // surface), --sliver-bound 0 turns it off.
+    const double bound = params_.criteria.sliver_bound;
+    for (int round = 0; ok && !params_.surface_only && bound > 0 && round < kSurfaceSliverRounds; ++round) {
+      const int n = refine_surface_slivers(bound);
       stats.seconds_surface_slivers += lap();
       if (n == 0) break;
       ++stats.surface_sliver_rounds;

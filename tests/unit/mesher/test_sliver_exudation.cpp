@@ -49,7 +49,7 @@ TEST(SliverExudation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
   }
   EXPECT_EQ(plain.mesh.edges.size(), exuded.mesh.edges.size());
   const double before = min_dihedral(plain.mesh), after = min_dihedral(exuded.mesh);
-  EXPECT_LT(before, 0.5);
+  EXPECT_LT(before, 1.0);  // surface slivers unfolded already (not exudation's work)
   EXPECT_GT(after, 2.0) << "before " << before;
   // Pumped weights sit on refinement points only (protecting balls keep theirs).
   for (size_t i = 0; i < plain.mesh.points.size(); ++i)
