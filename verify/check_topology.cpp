@@ -62,12 +62,6 @@ std::vector<int> volume_betti_from_boundary(const Psc& psc, const Incidences& in
   return {outer, genus, k - outer, 0};
 }
 
-std::vector<std::vector<int>> as_simplices(const std::vector<std::array<int, 3>>& tris) {
-  std::vector<std::vector<int>> s;
-  for (const auto& t : tris) s.push_back({t[0], t[1], t[2]});
-  return s;
-}
-
 struct SurfaceSummary {
   std::vector<std::array<int, 3>> per_component;  // (euler, orientable, boundary loops), sorted
   bool orientable = true;
@@ -106,10 +100,10 @@ CheckResult check_topology(const VerifyContext& ctx) {
   for (size_t c = 0; c < psc.curves.size(); ++c) {
     const std::string name = curve_name(static_cast<int>(c));
     const int before = r.total_findings;
-    std::vector<std::vector<int>> s;
+    std::vector<std::array<int, 2>> s;
     for (int e : ctx.curve_edges[c])
-      if (m.edges[e].v[0] != m.edges[e].v[1]) s.push_back({m.edges[e].v[0], m.edges[e].v[1]});
-    const auto mb = z2_betti_numbers(s);
+      if (m.edges[e].v[0] != m.edges[e].v[1]) s.push_back(m.edges[e].v);
+    const auto mb = closure({}, std::move(s), {}, {}).z2_betti_numbers();
     const auto cc = ctx.inc.curve_corners[c];
     bool closed = psc.curves[c].closed || cc[0] == cc[1];
     if (expected && c < expected->curves.size() && expected->curves[c].closed) closed = *expected->curves[c].closed;
@@ -136,13 +130,15 @@ CheckResult check_topology(const VerifyContext& ctx) {
     const auto kg = group_keys(keyed);
     std::vector<std::array<int, 3>> unique_oriented;
     for (const auto& owners : kg.owners) unique_oriented.push_back(oriented[owners[0]]);
-    const auto mb = z2_betti_numbers(as_simplices(tris));
-    const long long mchi = euler_characteristic(as_simplices(tris));
+    const SimplicialComplex mesh_complex = closure({}, {}, tris, {});
+    const auto mb = mesh_complex.z2_betti_numbers();
+    const long long mchi = mesh_complex.euler_characteristic();
     const auto ms = summarize(analyze_surface(unique_oriented));
 
     const auto& in_tris = psc.patches[p].triangles;
-    std::vector<int> ib = z2_betti_numbers(as_simplices(in_tris));
-    long long ichi = euler_characteristic(as_simplices(in_tris));
+    const SimplicialComplex input_complex = closure({}, {}, in_tris, {});
+    std::vector<int> ib = input_complex.z2_betti_numbers();
+    long long ichi = input_complex.euler_characteristic();
     const auto is = summarize(analyze_surface(in_tris));
     bool iorient = is.orientable;
     int iloops = is.loops;
@@ -170,16 +166,19 @@ CheckResult check_topology(const VerifyContext& ctx) {
     if (r.total_findings > before) ++elements_failing;
   }
 
-  // Volumes.
+  // Volumes (kept: the whole complex is often one of them, whose Betti numbers are then known).
+  std::vector<std::pair<SimplicialComplex, std::vector<int>>> volume_homology;
   for (size_t v = 0; v < psc.volumes.size(); ++v) {
     const std::string name = volume_name(static_cast<int>(v));
     const int before = r.total_findings;
-    std::vector<std::vector<int>> s;
+    std::vector<std::array<int, 4>> s;
     for (int t : ctx.volume_tets[v]) {
       const auto k = sorted_key(m.tets[t].v);
-      if (std::adjacent_find(k.begin(), k.end()) == k.end()) s.push_back({k[0], k[1], k[2], k[3]});
+      if (std::adjacent_find(k.begin(), k.end()) == k.end()) s.push_back(k);
     }
-    const auto mb = z2_betti_numbers(s);
+    SimplicialComplex vc = closure({}, {}, {}, std::move(s));
+    const auto mb = vc.z2_betti_numbers();
+    volume_homology.push_back({std::move(vc), mb});
     std::vector<int> ib = volume_betti_from_boundary(psc, ctx.inc, static_cast<int>(v));
     if (expected && v < expected->volumes.size() && expected->volumes[v].betti) ib = *expected->volumes[v].betti;
     if (!same_betti(mb, ib)) mismatch("betti-mismatch", name, "Betti numbers", betti_text(mb), betti_text(ib));
@@ -189,20 +188,27 @@ CheckResult check_topology(const VerifyContext& ctx) {
 
   // The whole complex |D|.
   {
-    std::vector<std::vector<int>> s;
-    for (const auto& c : m.corners) s.push_back({c.vertex});
+    std::vector<std::array<int, 1>> s0;
+    std::vector<std::array<int, 2>> s1;
+    std::vector<std::array<int, 3>> s2;
+    std::vector<std::array<int, 4>> s3;
+    for (const auto& c : m.corners) s0.push_back({c.vertex});
     for (const auto& e : m.edges)
-      if (e.curve >= 0 && e.v[0] != e.v[1]) s.push_back({e.v[0], e.v[1]});
+      if (e.curve >= 0 && e.v[0] != e.v[1]) s1.push_back(e.v);
     for (const auto& t : m.triangles) {
       const auto k = sorted_key(t.v);
-      if (t.patch >= 0 && k[0] != k[1] && k[1] != k[2]) s.push_back({k[0], k[1], k[2]});
+      if (t.patch >= 0 && k[0] != k[1] && k[1] != k[2]) s2.push_back(k);
     }
     for (const auto& t : m.tets) {
       const auto k = sorted_key(t.v);
-      if (t.volume >= 0 && std::adjacent_find(k.begin(), k.end()) == k.end()) s.push_back({k[0], k[1], k[2], k[3]});
+      if (t.volume >= 0 && std::adjacent_find(k.begin(), k.end()) == k.end()) s3.push_back(k);
     }
-    const auto mb = z2_betti_numbers(s);
-    const long long mchi = euler_characteristic(s);
+    const SimplicialComplex whole = closure(std::move(s0), std::move(s1), std::move(s2), std::move(s3));
+    const auto same = std::find_if(volume_homology.begin(), volume_homology.end(),
+                                   [&](const auto& vh) { return vh.first == whole; });
+    const auto mb = same != volume_homology.end() ? same->second : whole.z2_betti_numbers();
+    const long long mchi = whole.euler_characteristic();
+    volume_homology.clear();
     // Input: its corners, curves and patches; a volume adds its interior,
     // which changes chi by -chi(V) = -chi(bd V)/2 and joins its boundary's components.
     std::vector<std::vector<int>> in;
@@ -214,8 +220,9 @@ CheckResult check_topology(const VerifyContext& ctx) {
     }
     for (const auto& p : psc.patches)
       for (const auto& t : p.triangles) in.push_back({t[0], t[1], t[2]});
-    std::vector<int> ib = z2_betti_numbers(in);
-    long long ichi = euler_characteristic(in);
+    const SimplicialComplex input_whole = closure(in);
+    std::vector<int> ib = input_whole.z2_betti_numbers();
+    long long ichi = input_whole.euler_characteristic();
     for (size_t v = 0; v < psc.volumes.size(); ++v) {
       const auto vb = volume_betti_from_boundary(psc, ctx.inc, static_cast<int>(v));
       // chi(V) = chi(bd V)/2, so filling V adds chi(V) - chi(bd V) = -chi(V).

@@ -11,10 +11,13 @@
 // subtracts g.delta from each D; the quadratic terms of S cancel, leaving
 //   S + [(g_u.(b - a)) g_v - (g_v.(b - a)) g_u] . delta.
 // Every sign is taken in interval arithmetic and, when the interval holds 0,
-// again in exact rationals, where a zero goes to the perturbation.
+// again exactly, where a zero goes to the perturbation. Every exact quantity
+// here is a polynomial in the input doubles (no division), so the exact type
+// is CGAL's Mpzf (a float with an unbounded integer mantissa: exact +, -, *,
+// no gcd), much cheaper than rationals.
 #include "verify/power_predicates.h"
 
-#include <CGAL/Exact_rational.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Interval_nt.h>
 
 #include <algorithm>
@@ -25,7 +28,7 @@ namespace delpsc {
 namespace {
 
 using I = CGAL::Interval_nt<false>;
-using Q = CGAL::Exact_rational;
+using Q = CGAL::Mpzf;  // exact for the ring operations used below
 template <typename N>
 using V3 = std::array<N, 3>;
 
@@ -185,40 +188,44 @@ N apex_side(const PowerSite& p, const PowerSite& q, const PowerSite& r, const Po
 
 // Points of equal power to sites: solutions of three linear equations
 // m_k . y = h_k, by Cramer's rule y = Y / d with Y = h_0 (m_1 x m_2) +
-// h_1 (m_2 x m_0) + h_2 (m_0 x m_1) and d = m_0 . (m_1 x m_2). The rows: the
-// bisector of p and u is 2 y.(u - p) = l_u - l_p (l = |site|^2 - w); the
-// plane through m across the Voronoi edge of p, q, r is n.y = n.m with
-// n = (q - p) x (r - p).
+// h_1 (m_2 x m_0) + h_2 (m_0 x m_1) and d = m_0 . (m_1 x m_2). The rows, in
+// coordinates relative to p (y = p + Y / d): the bisector of p and u is
+// 2 y.(u - p) = |u - p|^2 - w_u + w_p; the plane through m across the Voronoi
+// edge of p, q, r is n.y = n.(m - p) with n = (q - p) x (r - p). Relative
+// coordinates keep the intervals narrow: the terms are of the size of the
+// sites' distances, not of their coordinates.
 template <typename N>
 void power_center_fraction(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
                            const std::array<double, 3>& m_point, std::array<N, 3>& Y, N& d) {
   using V = std::array<N, 3>;
   auto diff = [&](const PowerSite& u) -> V { return V{N(u.x) - N(p.x), N(u.y) - N(p.y), N(u.z) - N(p.z)}; };
-  auto lift = [](const PowerSite& u) -> N { return N(u.x) * N(u.x) + N(u.y) * N(u.y) + N(u.z) * N(u.z) - N(u.w); };
+  auto height = [&](const V& u, const PowerSite& site) -> N { return u[0] * u[0] + u[1] * u[1] + u[2] * u[2] - N(site.w) + N(p.w); };
   auto cross = [](const V& a, const V& b) -> V {
     return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
   };
   auto twice = [](const V& a) -> V { return V{N(2) * a[0], N(2) * a[1], N(2) * a[2]}; };
-  const N lp = lift(p);
   std::array<V, 3> m;
   std::array<N, 3> h;
-  m[0] = twice(diff(q)), h[0] = lift(q) - lp;
-  m[1] = twice(diff(r)), h[1] = lift(r) - lp;
+  const V dq = diff(q), dr = diff(r);
+  m[0] = twice(dq), h[0] = height(dq, q);
+  m[1] = twice(dr), h[1] = height(dr, r);
   if (s) {
-    m[2] = twice(diff(*s)), h[2] = lift(*s) - lp;
+    const V ds = diff(*s);
+    m[2] = twice(ds), h[2] = height(ds, *s);
   } else {
-    m[2] = cross(diff(q), diff(r));
-    h[2] = m[2][0] * N(m_point[0]) + m[2][1] * N(m_point[1]) + m[2][2] * N(m_point[2]);
+    m[2] = cross(dq, dr);
+    h[2] = m[2][0] * (N(m_point[0]) - N(p.x)) + m[2][1] * (N(m_point[1]) - N(p.y)) + m[2][2] * (N(m_point[2]) - N(p.z));
   }
   const V c12 = cross(m[1], m[2]), c20 = cross(m[2], m[0]), c01 = cross(m[0], m[1]);
   d = m[0][0] * c12[0] + m[0][1] * c12[1] + m[0][2] * c12[2];
   for (int k = 0; k < 3; ++k) Y[k] = h[0] * c12[k] + h[1] * c20[k] + h[2] * c01[k];
 }
 
-// Y / d rounded: from intervals when they are narrow (relative 1e-13 of the
-// largest coordinate involved), else from exact rationals.
+// p + Y / d rounded: from intervals when they are narrow (relative 1e-13 of
+// the largest coordinate involved), else from exact Y and d.
 std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
                                    const std::array<double, 3>& m) {
+  const double pc[3] = {p.x, p.y, p.z};
   {
     CGAL::Protect_FPU_rounding<true> guard;
     std::array<I, 3> Y;
@@ -228,7 +235,7 @@ std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const
       std::array<double, 3> x;
       double magnitude = 0, width = 0;
       for (int k = 0; k < 3; ++k) {
-        const I y = Y[k] / d;
+        const I y = I(pc[k]) + Y[k] / d;
         x[k] = 0.5 * (y.inf() + y.sup());
         width = std::max(width, y.sup() - y.inf());
         magnitude = std::max(magnitude, std::abs(x[k]));
@@ -239,10 +246,18 @@ std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const
       if (width <= 1e-13 * magnitude) return x;
     }
   }
+  // Exact Y and d, then p + Y / d from their tight enclosures: a few ulps wide.
   std::array<Q, 3> Y;
   Q d;
   power_center_fraction<Q>(p, q, r, s, m, Y, d);
-  return {CGAL::to_double(Y[0] / d), CGAL::to_double(Y[1] / d), CGAL::to_double(Y[2] / d)};
+  CGAL::Protect_FPU_rounding<true> guard;
+  const I di(CGAL::to_interval(d));
+  std::array<double, 3> x;
+  for (int k = 0; k < 3; ++k) {
+    const I y = I(pc[k]) + I(CGAL::to_interval(Y[k])) / di;
+    x[k] = 0.5 * (y.inf() + y.sup());
+  }
+  return x;
 }
 
 // Component k of (b - a) x (c - a).

@@ -1,8 +1,10 @@
-// PHAT's Z/2 Betti numbers (verify/homology.h) against GUDHI's persistent
+// Z/2 Betti numbers (verify/homology.h: collapses, then PHAT) against GUDHI's persistent
 // cohomology over Z/2 on complexes of known topology; and the surface
 // analysis that tells apart what Betti numbers cannot (torus / Klein bottle,
 // annulus / Moebius band).
 #include <gtest/gtest.h>
+
+#include <random>
 
 #include <gudhi/Persistent_cohomology.h>
 #include <gudhi/Simplex_tree.h>
@@ -63,6 +65,45 @@ TEST(Homology, AgreesWithGudhiOnKnownComplexes) {
     const size_t dims = c.betti.size();
     EXPECT_EQ(ours(c.simplices, dims), c.betti) << c.name;
     EXPECT_EQ(ours(c.simplices, dims), gudhi_betti(c.simplices, dims)) << c.name;
+  }
+}
+
+// Random pieces of a 4x4x4 grid of cubes (six tets each), plus random
+// triangles, edges and points of it: holes, tunnels, cavities and dangling
+// faces, where the collapses stop early and PHAT ranks the rest.
+std::vector<std::vector<int>> random_grid_complex(unsigned seed) {
+  std::mt19937 rng(seed);
+  const int n = 4;
+  auto id = [&](int x, int y, int z) { return (x * (n + 1) + y) * (n + 1) + z; };
+  std::vector<std::vector<int>> s;
+  const double keep = std::uniform_real_distribution<double>(0.2, 0.9)(rng);
+  std::bernoulli_distribution take(keep), extra(0.02);
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z) {
+        const int c[8] = {id(x, y, z), id(x + 1, y, z), id(x, y + 1, z), id(x + 1, y + 1, z),
+                          id(x, y, z + 1), id(x + 1, y, z + 1), id(x, y + 1, z + 1), id(x + 1, y + 1, z + 1)};
+        // Kuhn's six tets of the cube: paths 0 -> 7 through the corners.
+        const int paths[6][4] = {{0, 1, 3, 7}, {0, 1, 5, 7}, {0, 2, 3, 7}, {0, 2, 6, 7}, {0, 4, 5, 7}, {0, 4, 6, 7}};
+        for (const auto& p : paths) {
+          if (take(rng)) s.push_back({c[p[0]], c[p[1]], c[p[2]], c[p[3]]});
+          else if (extra(rng)) s.push_back({c[p[0]], c[p[1]], c[p[3]]});
+          else if (extra(rng)) s.push_back({c[p[1]], c[p[2]]});
+          else if (extra(rng)) s.push_back({c[p[2]]});
+        }
+      }
+  return s;
+}
+
+TEST(Homology, AgreesWithGudhiOnRandomGridComplexes) {
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const auto s = random_grid_complex(seed);
+    EXPECT_EQ(ours(s, 4), gudhi_betti(s, 4)) << "seed " << seed;
+    const SimplicialComplex c = closure(s);
+    long long chi = 0;
+    const auto b = c.z2_betti_numbers();
+    for (size_t d = 0; d < b.size(); ++d) chi += d % 2 ? -b[d] : b[d];
+    EXPECT_EQ(c.euler_characteristic(), chi) << "seed " << seed;
   }
 }
 
