@@ -60,8 +60,8 @@ std::vector<int> proposed_triangles(const VerifyContext& ctx, const PowerDiagram
 // (rounding may have moved the crossing to a neighbour, and at a degenerate
 // position the moved crossing may lie in one), every triangle sharing a
 // vertex with it. Sorted along the edge by the exact (perturbed) order.
-EdgeHits edge_hits(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, const VoronoiEdge& e,
-                   const Point3& domain_mid, Crossings& x) {
+std::vector<int> edge_hits(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, const VoronoiEdge& e,
+                           const Point3& domain_mid, Crossings& x) {
   const EdgeLine l = edge_line(d, e, domain_mid);
   const std::vector<int> cand = proposed_triangles(ctx, d, in, e, l);
   const PowerSite &p = d.sites[e.key[0]], &q = d.sites[e.key[1]], &r = d.sites[e.key[2]], &s0 = d.sites[e.apex0];
@@ -88,16 +88,16 @@ EdgeHits edge_hits(const VerifyContext& ctx, const PowerDiagram& d, const InputC
   more.erase(std::unique(more.begin(), more.end()), more.end());
   for (int t : more)
     if (!std::binary_search(cand.begin(), cand.end(), t)) test(t);
-  EdgeHits out;
+  std::vector<int> out;
   for (const auto& [t, c] : tested) {
     if (c.kind == EdgeTriangleCrossing::Miss) continue;
     if (c.kind == EdgeTriangleCrossing::Boundary) ++x.boundary_crossings;
-    out.hits.push_back({t, l.along(c.x)});
+    out.push_back(t);
   }
   PredicateStats stats;
-  std::sort(out.hits.begin(), out.hits.end(), [&](const auto& a, const auto& b) {
-    const int s = a.first == b.first ? 0 : compare_along_voronoi_edge(p, q, r, s0, corners(a.first), corners(b.first), &stats);
-    return s != 0 ? s < 0 : a.first < b.first;  // 0: one plane, which the moved edge cannot meet twice
+  std::sort(out.begin(), out.end(), [&](int a, int b) {
+    const int s = a == b ? 0 : compare_along_voronoi_edge(p, q, r, s0, corners(a), corners(b), &stats);
+    return s != 0 ? s < 0 : a < b;  // 0: one plane, which the moved edge cannot meet twice
   });
   x.perturbed += stats.perturbed;
   return out;
@@ -109,22 +109,24 @@ Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, c
   Crossings x;
   const Box3 box = bounding_box(ctx.psc.vertices);
   const Point3 mid{0.5 * (box.min[0] + box.max[0]), 0.5 * (box.min[1] + box.max[1]), 0.5 * (box.min[2] + box.max[2])};
-  x.next_cnode = cnode_base;
-  x.edges.reserve(d.edges.size());
+  x.cnode_base = cnode_base;
+  x.hit_off.reserve(d.edges.size() + 1);
   for (const VoronoiEdge& e : d.edges) {
-    x.edges.push_back(edge_hits(ctx, d, in, e, mid, x));
-    x.edges.back().cnode_first = x.next_cnode;
-    x.next_cnode += static_cast<int>(x.edges.back().hits.size());
+    const std::vector<int> hits = edge_hits(ctx, d, in, e, mid, x);
+    x.hit_tri.insert(x.hit_tri.end(), hits.begin(), hits.end());
+    x.hit_off.push_back(static_cast<int>(x.hit_tri.size()));
   }
+  x.hit_tri.shrink_to_fit();
+  x.next_cnode = cnode_base + static_cast<int>(x.hit_tri.size());
   return x;
 }
 
 namespace {
 
-// The patches a Voronoi edge crosses, in order from c0.
-std::vector<int> patch_sequence(const InputComplex& in, const EdgeHits& eh) {
+// The patches Voronoi edge f crosses, in order from c0.
+std::vector<int> patch_sequence(const InputComplex& in, const Crossings& x, int f) {
   std::vector<int> out;
-  for (const auto& h : eh.hits) out.push_back(in.tri_patch[h.first]);
+  for (int h = 0; h < x.count(f); ++h) out.push_back(in.tri_patch[x.tri(f, h)]);
   return out;
 }
 
@@ -159,7 +161,7 @@ void label_voronoi_vertices(const VerifyContext& ctx, const PowerDiagram& d, con
   };
   for (size_t f = 0; f < d.edges.size(); ++f)
     if (d.edges[f].apex1 < 0) {
-      const auto seq = patch_sequence(in, x.edges[f]);
+      const auto seq = patch_sequence(in, x, static_cast<int>(f));
       int label = -1;
       for (auto it = seq.rbegin(); it != seq.rend(); ++it) label = across(label, *it);
       assign(d.edges[f].c0, label);
@@ -172,7 +174,7 @@ void label_voronoi_vertices(const VerifyContext& ctx, const PowerDiagram& d, con
       const VoronoiEdge& e = d.edges[f];
       const int other = e.c0 == cell ? e.c1 : e.c0;
       if (!d.finite(other)) continue;
-      const auto seq = patch_sequence(in, x.edges[f]);
+      const auto seq = patch_sequence(in, x, static_cast<int>(f));
       int label = x.cell_volume[cell];
       if (e.c0 == cell)
         for (int pa : seq) label = across(label, pa);
@@ -194,11 +196,10 @@ std::vector<Seg> facet_triangle_segments(const PowerDiagram& d, const InputCompl
       for (int t : in.edge_tris[e]) items.push_back({{pq[0], pq[1], t}, node});
     }
   for (size_t f = 0; f < d.edges.size(); ++f) {
-    const auto& eh = x.edges[f];
     const auto& k = d.edges[f].key;
-    for (size_t h = 0; h < eh.hits.size(); ++h) {
-      const int node = eh.cnode_first + static_cast<int>(h);
-      const int t = eh.hits[h].first;
+    for (int h = 0; h < x.count(static_cast<int>(f)); ++h) {
+      const int node = x.cnode(static_cast<int>(f), h);
+      const int t = x.tri(static_cast<int>(f), h);
       items.push_back({{k[0], k[1], t}, node});
       items.push_back({{k[0], k[2], t}, node});
       items.push_back({{k[1], k[2], t}, node});

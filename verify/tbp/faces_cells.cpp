@@ -19,24 +19,39 @@
 namespace delpsc::tbp {
 namespace {
 
-// Union-find over node ids gathered from anywhere.
+// Union-find over node ids gathered from anywhere; reused (clear()) so that
+// judging a facet allocates nothing once the buffers have grown.
 struct NodeGraph {
   std::vector<int> nodes;
   std::vector<std::array<int, 2>> arcs;
+  void clear() {
+    nodes.clear();
+    arcs.clear();
+  }
   void add(int a, int b) {
     nodes.push_back(a);
     nodes.push_back(b);
     arcs.push_back({a, b});
   }
-  // Components among the nodes that arcs use.
+  // Components among the nodes that arcs use (sorts `nodes`).
   int components() {
     std::sort(nodes.begin(), nodes.end());
     nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
     auto idx = [&](int n) { return static_cast<int>(std::lower_bound(nodes.begin(), nodes.end(), n) - nodes.begin()); };
-    UnionFind uf(static_cast<int>(nodes.size()));
-    for (const auto& a : arcs) uf.unite(idx(a[0]), idx(a[1]));
-    return uf.components(static_cast<int>(nodes.size()));
+    parent_.resize(nodes.size());
+    for (size_t i = 0; i < nodes.size(); ++i) parent_[i] = static_cast<int>(i);
+    auto find = [&](int x) {
+      while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+      return x;
+    };
+    for (const auto& a : arcs) parent_[find(idx(a[0]))] = find(idx(a[1]));
+    int k = 0;
+    for (size_t i = 0; i < nodes.size(); ++i) k += find(static_cast<int>(i)) == static_cast<int>(i);
+    return k;
   }
+
+ private:
+  std::vector<int> parent_;
 };
 
 // Vp n (a set of input triangles) as a 2-complex.
@@ -48,13 +63,13 @@ struct Piece {
   int chi() const { return nv + nb + nc - ne - nseg + static_cast<int>(tris.size()); }
 };
 
-// A Voronoi edge's pieces inside a volume, as arcs between nodes (Voronoi
-// vertices and c-nodes on the volume's boundary); ok when its ends' volumes
-// agree with its crossings.
+// A Voronoi edge against a volume: whether it meets it (an end inside, or a
+// crossing of its boundary), ok when its ends' volumes agree with its
+// crossings, and how many pieces (arcs between Voronoi vertices and c-nodes
+// on the volume's boundary) lie inside.
 struct EdgeInVolume {
-  int volume;
-  bool ok;
-  std::vector<std::array<int, 2>> arcs;
+  bool met = false, ok = true;
+  int arcs = 0;
 };
 
 // A facet of the current cell against one volume.
@@ -69,33 +84,37 @@ class CellJudge {
       : j_(j), psc_(j.ctx.psc), d_(d), in_(in), w_(w), x_(x), segs_(segs), rs_(rs),
         nvol_(static_cast<int>(psc_.volumes.size())) {
     index_cells();
-    edges_in_volumes();
+    for (size_t k = 0; k < psc_.corners.size(); ++k) corner_cells_.push_back({w_.corner_cells[k], static_cast<int>(k)});
+    std::sort(corner_cells_.begin(), corner_cells_.end());
   }
   long facets_checked = 0;
-  std::map<int, std::vector<Elem>> cell_met;
 
   void judge_cell(int p);
+  // P2 of every judged cell, in vertex order (after all cells, as the findings' order expects).
+  void judge_cells_p2();
 
  private:
+  using SegRange = std::pair<std::vector<Seg>::const_iterator, std::vector<Seg>::const_iterator>;
   void index_cells();
-  void edges_in_volumes();
-  const EdgeInVolume* edge_in_volume(int f, int v) const {
-    for (const auto& ev : facet_volumes_[f])
-      if (ev.volume == v) return &ev;
-    return nullptr;
-  }
+  // Voronoi edge f against volume v; its arcs inside v go to `graph` when given.
+  EdgeInVolume edge_in_volume(int f, int v, NodeGraph* graph) const;
   template <typename InGroup>
-  Piece piece(int p, const InGroup& in_group) const;
+  Piece piece(int p, const InGroup& in_group);
   void star(int p);
   void judge_facet(int p, size_t qi);
-  bool facet_meets_only_volume(int p, size_t qi, std::vector<Elem>& met);
-  void judge_facet_patches(int p, int q, std::vector<Elem>& met);
-  void judge_facet_volumes(int p, size_t qi, bool report, std::vector<Elem>& met);
+  bool facet_meets_only_volume(int p, size_t qi, SegRange segs, std::vector<Elem>& met);
+  void judge_facet_patches(int p, int q, SegRange segs, std::vector<Elem>& met);
+  void judge_facet_volumes(int p, size_t qi, SegRange segs, bool report, std::vector<Elem>& met);
   void judge_facet_p2(int p, int q, std::vector<Elem> met);
-  void judge_cell_patches(int p);
-  void judge_cell_volume(int p, int v);
+  void judge_cell_patches(int p, std::vector<Elem>& met);
+  void judge_cell_volume(int p, int v, std::vector<Elem>& met);
+  void cell_p2_elements(int p, std::vector<Elem>& met) const;
   bool on_boundary_of(int t, int v) const { return in_.on_boundary_of(psc_, t, v); }
-  std::pair<std::vector<Seg>::const_iterator, std::vector<Seg>::const_iterator> segs_of_edge(int p, int q) const;
+  SegRange segs_of_edge(int p, int q) const;
+  // The Voronoi edges around facet (p, qs_[qi]).
+  std::pair<const int*, const int*> around(size_t qi) const {
+    return {around_.data() + around_off_[qi], around_.data() + around_off_[qi + 1]};
+  }
   std::vector<FacetVol>::iterator fvol_at(size_t qi) { return fvol_.begin() + static_cast<long>(qi * static_cast<size_t>(nvol_)); }
   int qindex(int q) const { return static_cast<int>(std::lower_bound(qs_.begin(), qs_.end(), q) - qs_.begin()); }
 
@@ -112,13 +131,18 @@ class CellJudge {
   // its walk), c-nodes (triangle, node), segments.
   std::vector<std::vector<int>> cell_tris_, cell_segs_;
   std::vector<std::vector<std::pair<int, int>>> cell_edges_, cell_cnodes_;
-  std::vector<std::vector<EdgeInVolume>> facet_volumes_;
+  std::vector<std::pair<int, int>> corner_cells_;  // (mesh vertex, corner), sorted
   // The current cell's star: neighbours q (sorted), the Voronoi edges around
-  // each facet (p, q), the Voronoi edges of the cell, per-facet volume state.
+  // each facet (p, q) (around_off_ per neighbour), the Voronoi edges of the
+  // cell, per-facet volume state; scratch graphs.
   std::vector<int> qs_;
-  std::vector<std::vector<int>> around_;
+  std::vector<std::pair<int, int>> around_pairs_;
+  std::vector<int> around_, around_off_;
   std::vector<int> cell_edges_of_p_;
   std::vector<FacetVol> fvol_;
+  NodeGraph graph_, piece_graph_;
+  // What each judged cell met, for its P2 (only cells meeting two or more).
+  std::vector<std::pair<int, std::vector<Elem>>> cell_met_;
 };
 
 void CellJudge::index_cells() {
@@ -133,14 +157,12 @@ void CellJudge::index_cells() {
       cell_edges_[p].push_back({e, k - w_.off[e]});
       for (int t : in_.edge_tris[e]) cell_tris_[p].push_back(t);
     }
-  for (size_t f = 0; f < d_.edges.size(); ++f) {
-    const EdgeHits& eh = x_.edges[f];
-    for (size_t h = 0; h < eh.hits.size(); ++h)
+  for (int f = 0; f < static_cast<int>(d_.edges.size()); ++f)
+    for (int h = 0; h < x_.count(f); ++h)
       for (int p : d_.edges[f].key) {
-        cell_tris_[p].push_back(eh.hits[h].first);
-        cell_cnodes_[p].push_back({eh.hits[h].first, eh.cnode_first + static_cast<int>(h)});
+        cell_tris_[p].push_back(x_.tri(f, h));
+        cell_cnodes_[p].push_back({x_.tri(f, h), x_.cnode(f, h)});
       }
-  }
   for (size_t s = 0; s < segs_.size(); ++s) {
     cell_segs_[segs_[s].p].push_back(static_cast<int>(s));
     cell_segs_[segs_[s].q].push_back(static_cast<int>(s));
@@ -151,34 +173,32 @@ void CellJudge::index_cells() {
   }
 }
 
-void CellJudge::edges_in_volumes() {
-  facet_volumes_.resize(d_.edges.size());
-  for (size_t f = 0; f < d_.edges.size(); ++f) {
-    const VoronoiEdge& e = d_.edges[f];
-    const EdgeHits& eh = x_.edges[f];
-    for (int v = 0; v < nvol_; ++v) {
-      const bool a_in = x_.cell_volume[e.c0] == v, b_in = x_.cell_volume[e.c1] == v;
-      bool any = a_in || b_in;
-      for (const auto& h : eh.hits) any = any || on_boundary_of(h.first, v);
-      if (!any) continue;
-      EdgeInVolume ev{v, true, {}};
-      bool inside = a_in;
-      int prev = x_.vnode(e.c0);
-      for (size_t h = 0; h < eh.hits.size(); ++h) {
-        if (!on_boundary_of(eh.hits[h].first, v)) continue;
-        const int node = eh.cnode_first + static_cast<int>(h);
-        if (inside) ev.arcs.push_back({prev, node});
-        inside = !inside;
-        prev = node;
-      }
-      if (inside != b_in) ev.ok = false;  // a degenerate position: the ends disagree with the crossings
-      if (inside && b_in) ev.arcs.push_back({prev, x_.vnode(e.c1)});
-      facet_volumes_[f].push_back(std::move(ev));
-    }
+EdgeInVolume CellJudge::edge_in_volume(int f, int v, NodeGraph* graph) const {
+  const VoronoiEdge& e = d_.edges[f];
+  const bool a_in = x_.cell_volume[e.c0] == v, b_in = x_.cell_volume[e.c1] == v;
+  EdgeInVolume ev;
+  ev.met = a_in || b_in;
+  for (int h = 0; h < x_.count(f) && !ev.met; ++h) ev.met = on_boundary_of(x_.tri(f, h), v);
+  if (!ev.met) return ev;
+  bool inside = a_in;
+  int prev = x_.vnode(e.c0);
+  auto arc = [&](int a, int b) {
+    ++ev.arcs;
+    if (graph) graph->add(a, b);
+  };
+  for (int h = 0; h < x_.count(f); ++h) {
+    if (!on_boundary_of(x_.tri(f, h), v)) continue;
+    const int node = x_.cnode(f, h);
+    if (inside) arc(prev, node);
+    inside = !inside;
+    prev = node;
   }
+  if (inside != b_in) ev.ok = false;  // a degenerate position: the ends disagree with the crossings
+  if (inside && b_in) arc(prev, x_.vnode(e.c1));
+  return ev;
 }
 
-std::pair<std::vector<Seg>::const_iterator, std::vector<Seg>::const_iterator> CellJudge::segs_of_edge(int p, int q) const {
+CellJudge::SegRange CellJudge::segs_of_edge(int p, int q) const {
   const auto k = edge_key(p, q);
   auto lo = std::lower_bound(segs_.begin(), segs_.end(), k, [](const Seg& s, const std::array<int, 2>& x) {
     return s.p != x[0] ? s.p < x[0] : s.q < x[1];
@@ -189,13 +209,14 @@ std::pair<std::vector<Seg>::const_iterator, std::vector<Seg>::const_iterator> Ce
 }
 
 template <typename InGroup>
-Piece CellJudge::piece(int p, const InGroup& in_group) const {
+Piece CellJudge::piece(int p, const InGroup& in_group) {
   Piece pc;
   for (int t : cell_tris_[p])
     if (in_group(t)) pc.tris.push_back(t);
   if (pc.tris.empty()) return pc;
   auto local = [&](int t) { return static_cast<int>(std::lower_bound(pc.tris.begin(), pc.tris.end(), t) - pc.tris.begin()); };
-  NodeGraph boundary;
+  NodeGraph& boundary = piece_graph_;
+  boundary.clear();
   std::vector<int> verts;
   for (const auto& [e, k] : cell_edges_[p]) {
     int first = -1, deg = 0;
@@ -243,7 +264,7 @@ Piece CellJudge::piece(int p, const InGroup& in_group) const {
 void CellJudge::star(int p) {
   qs_.assign(d_.adj.begin() + d_.adj_off[p], d_.adj.begin() + d_.adj_off[p + 1]);
   std::sort(qs_.begin(), qs_.end());
-  around_.assign(qs_.size(), {});
+  around_pairs_.clear();
   cell_edges_of_p_.clear();
   for (int k = d_.star_off[p]; k < d_.star_off[p + 1]; ++k) {
     const int c = d_.star[k];
@@ -252,31 +273,39 @@ void CellJudge::star(int p) {
       if (cv[iq] == p) continue;
       cell_edges_of_p_.push_back(d_.edge_of(c, iq));
       for (int i = 0; i < 4; ++i)
-        if (cv[i] != p && i != iq) around_[qindex(cv[iq])].push_back(d_.edge_of(c, i));
+        if (cv[i] != p && i != iq) around_pairs_.push_back({qindex(cv[iq]), d_.edge_of(c, i)});
     }
   }
-  for (auto& a : around_) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
+  std::sort(around_pairs_.begin(), around_pairs_.end());
+  around_pairs_.erase(std::unique(around_pairs_.begin(), around_pairs_.end()), around_pairs_.end());
+  around_.clear();
+  around_off_.assign(qs_.size() + 1, 0);
+  for (const auto& [qi, f] : around_pairs_) {
+    around_.push_back(f);
+    ++around_off_[qi + 1];
   }
+  for (size_t qi = 0; qi < qs_.size(); ++qi) around_off_[qi + 1] += around_off_[qi];
   std::sort(cell_edges_of_p_.begin(), cell_edges_of_p_.end());
   cell_edges_of_p_.erase(std::unique(cell_edges_of_p_.begin(), cell_edges_of_p_.end()), cell_edges_of_p_.end());
   fvol_.assign(qs_.size() * static_cast<size_t>(nvol_), FacetVol{});
 }
 
 // (2,2): the segments on each patch form one path.
-void CellJudge::judge_facet_patches(int p, int q, std::vector<Elem>& met) {
+void CellJudge::judge_facet_patches(int p, int q, SegRange segs, std::vector<Elem>& met) {
   const auto key = edge_key(p, q);
-  const auto [slo, shi] = segs_of_edge(p, q);
-  std::map<int, std::vector<const Seg*>> by_patch;
-  for (auto s = slo; s != shi; ++s) by_patch[in_.tri_patch[s->t]].push_back(&*s);
-  for (const auto& [pa, ss] : by_patch) {
+  // The segments are sorted by triangle, and a patch's triangles are consecutive.
+  for (auto run = segs.first; run != segs.second;) {
+    const int pa = in_.tri_patch[run->t];
+    auto end = run;
+    while (end != segs.second && in_.tri_patch[end->t] == pa) ++end;
     met.push_back({2, pa});
     bool ok = true;
-    NodeGraph gr;
-    for (const Seg* s : ss)
+    NodeGraph& gr = graph_;
+    gr.clear();
+    for (auto s = run; s != end; ++s)
       if (!s->ok) ok = false;
       else gr.add(s->n0, s->n1);
+    run = end;
     if (!ok) {
       ++j_.undecided_22;
       continue;
@@ -297,16 +326,16 @@ void CellJudge::judge_facet_patches(int p, int q, std::vector<Elem>& met) {
 // A facet that meets no input (no segment, no crossing on its edges) lies
 // inside one volume or outside all: no graph to build. True when nothing is
 // left to judge (only a volume met, or none, and no curve crosses it).
-bool CellJudge::facet_meets_only_volume(int p, size_t qi, std::vector<Elem>& met) {
+bool CellJudge::facet_meets_only_volume(int p, size_t qi, SegRange segs, std::vector<Elem>& met) {
   const int q = qs_[qi];
-  const auto [slo, shi] = segs_of_edge(p, q);
-  bool meets_input = slo != shi;
-  for (int f : around_[qi]) meets_input = meets_input || !x_.edges[f].hits.empty();
+  const auto [alo, ahi] = around(qi);
+  bool meets_input = segs.first != segs.second;
+  for (const int* f = alo; f != ahi; ++f) meets_input = meets_input || x_.count(*f) > 0;
   if (meets_input) return false;
   int label = -2;
   bool bounded = true, uniform = true;
-  for (int f : around_[qi])
-    for (int cell : {d_.edges[f].c0, d_.edges[f].c1}) {
+  for (const int* f = alo; f != ahi; ++f)
+    for (int cell : {d_.edges[*f].c0, d_.edges[*f].c1}) {
       if (!d_.finite(cell)) bounded = false;
       const int l = x_.cell_volume[cell];
       if (label == -2) label = l;
@@ -322,18 +351,18 @@ bool CellJudge::facet_meets_only_volume(int p, size_t qi, std::vector<Elem>& met
 }
 
 // (2,3): the boundary of F n V is one loop.
-void CellJudge::judge_facet_volumes(int p, size_t qi, bool report, std::vector<Elem>& met) {
+void CellJudge::judge_facet_volumes(int p, size_t qi, SegRange segs, bool report, std::vector<Elem>& met) {
   const auto key = edge_key(p, qs_[qi]);
-  const auto [slo, shi] = segs_of_edge(p, qs_[qi]);
+  const auto [alo, ahi] = around(qi);
   for (int v = 0; v < nvol_; ++v) {
-    NodeGraph gr;
+    NodeGraph& gr = graph_;
+    gr.clear();
     bool ok = true;
-    for (int f : around_[qi])
-      if (const auto* ev = edge_in_volume(f, v)) {
-        ok = ok && ev->ok;
-        for (const auto& a : ev->arcs) gr.add(a[0], a[1]);
-      }
-    for (auto s = slo; s != shi; ++s)
+    for (const int* f = alo; f != ahi; ++f) {
+      const EdgeInVolume ev = edge_in_volume(*f, v, &gr);
+      if (ev.met) ok = ok && ev.ok;
+    }
+    for (auto s = segs.first; s != segs.second; ++s)
       if (on_boundary_of(s->t, v)) {
         if (!s->ok) ok = false;
         else gr.add(s->n0, s->n1);
@@ -363,10 +392,12 @@ void CellJudge::judge_facet_volumes(int p, size_t qi, bool report, std::vector<E
 void CellJudge::judge_facet_p2(int p, int q, std::vector<Elem> met) {
   const auto key = edge_key(p, q);
   std::set<int> vols;
-  for (int f : around_[qindex(q)]) {
+  const auto [alo, ahi] = around(static_cast<size_t>(qindex(q)));
+  for (const int* pf = alo; pf != ahi; ++pf) {
+    const int f = *pf;
     for (int cell : {d_.edges[f].c0, d_.edges[f].c1})
       if (x_.cell_volume[cell] >= 0) vols.insert(x_.cell_volume[cell]);
-    for (const auto& [pa, cnt] : rs_.edge_patch_hits[f]) met.push_back({2, pa});
+    for (int h = 0; h < x_.count(f); ++h) met.push_back({2, in_.tri_patch[x_.tri(f, h)]});
   }
   const auto ec = rs_.facet_curves.find(key);
   if (ec != rs_.facet_curves.end())
@@ -392,19 +423,20 @@ void CellJudge::judge_facet(int p, size_t qi) {
   const bool report = p < q;
   if (report) ++facets_checked;
   std::vector<Elem> met;
-  if (report) judge_facet_patches(p, q, met);
-  if (facet_meets_only_volume(p, qi, met)) return;
-  judge_facet_volumes(p, qi, report, met);
+  const SegRange segs = segs_of_edge(p, q);
+  if (report) judge_facet_patches(p, q, segs, met);
+  if (facet_meets_only_volume(p, qi, segs, met)) return;
+  judge_facet_volumes(p, qi, segs, report, met);
   if (report) judge_facet_p2(p, q, std::move(met));
 }
 
 // (3,2): Vp n sigma is a disk.
-void CellJudge::judge_cell_patches(int p) {
+void CellJudge::judge_cell_patches(int p, std::vector<Elem>& met) {
   std::vector<int> patches_met;
   for (int t : cell_tris_[p]) patches_met.push_back(in_.tri_patch[t]);
   patches_met.erase(std::unique(patches_met.begin(), patches_met.end()), patches_met.end());  // tris sorted by patch
   for (int pa : patches_met) {
-    cell_met[p].push_back({2, pa});
+    met.push_back({2, pa});
     const Piece pc = piece(p, [&](int t) { return in_.tri_patch[t] == pa; });
     if (!pc.ok) {
       ++j_.undecided_32;
@@ -420,7 +452,7 @@ void CellJudge::judge_cell_patches(int p) {
 }
 
 // (3,3): Vp n V is a ball: S = (Vp n bd V) u (bd Vp n V) is one sphere.
-void CellJudge::judge_cell_volume(int p, int v) {
+void CellJudge::judge_cell_volume(int p, int v, std::vector<Elem>& met) {
   const Piece a = piece(p, [&](int t) { return on_boundary_of(t, v); });
   int nvv = 0;
   for (int k = d_.star_off[p]; k < d_.star_off[p + 1]; ++k) nvv += x_.cell_volume[d_.star[k]] == v;
@@ -432,7 +464,7 @@ void CellJudge::judge_cell_volume(int p, int v) {
     decided = decided && fv.ok && (!fv.met || fv.disk);
   }
   if (a.tris.empty() && nvv == 0 && nf == 0) return;
-  cell_met[p].push_back({3, v});
+  met.push_back({3, v});
   if (!decided) {
     ++j_.undecided_33;
     return;
@@ -442,9 +474,9 @@ void CellJudge::judge_cell_volume(int p, int v) {
   UnionFind uf(nt + static_cast<int>(qs_.size()));
   for (const auto& u : a.unions) uf.unite(u[0], u[1]);
   for (int f : cell_edges_of_p_) {
-    const auto* ev = edge_in_volume(f, v);
-    if (!ev || ev->arcs.empty()) continue;
-    ne += static_cast<int>(ev->arcs.size());
+    const EdgeInVolume ev = edge_in_volume(f, v, nullptr);
+    if (ev.arcs == 0) continue;
+    ne += ev.arcs;
     std::vector<int> others;
     for (int y : d_.edges[f].key)
       if (y != p) others.push_back(y);
@@ -467,36 +499,43 @@ void CellJudge::judge_cell_volume(int p, int v) {
                      std::to_string(chi) + ", not a 2-sphere");
 }
 
+// The elements the cell of p meets besides those judge_cell found: corners
+// in it, curves through it, patches its Voronoi edges cross, volumes of its
+// Voronoi vertices; then what meeting a curve or a patch implies.
+void CellJudge::cell_p2_elements(int p, std::vector<Elem>& met) const {
+  for (auto it = std::lower_bound(corner_cells_.begin(), corner_cells_.end(), std::pair<int, int>{p, -1});
+       it != corner_cells_.end() && it->first == p; ++it)
+    met.push_back({0, it->second});
+  if (const auto cc = rs_.cell_curves.find(p); cc != rs_.cell_curves.end())
+    for (int c : cc->second) met.push_back({1, c});
+  for (int f : cell_edges_of_p_)
+    for (int h = 0; h < x_.count(f); ++h) met.push_back({2, in_.tri_patch[x_.tri(f, h)]});
+  for (int k = d_.star_off[p]; k < d_.star_off[p + 1]; ++k)
+    if (x_.cell_volume[d_.star[k]] >= 0) met.push_back({3, x_.cell_volume[d_.star[k]]});
+  for (size_t a = 0, n = met.size(); a < n; ++a)
+    if (met[a].first == 1)
+      for (int pa : j_.ctx.inc.curve_patches[met[a].second]) met.push_back({2, pa});
+  for (size_t a = 0, n = met.size(); a < n; ++a)
+    if (met[a].first == 2)
+      for (int vol : psc_.patches[met[a].second].volumes)
+        if (vol >= 0) met.push_back({3, vol});
+}
+
 void CellJudge::judge_cell(int p) {
   star(p);
   for (size_t qi = 0; qi < qs_.size(); ++qi) judge_facet(p, qi);
-  judge_cell_patches(p);
-  for (int v = 0; v < nvol_; ++v) judge_cell_volume(p, v);
+  std::vector<Elem> met;
+  judge_cell_patches(p, met);
+  for (int v = 0; v < nvol_; ++v) judge_cell_volume(p, v, met);
+  cell_p2_elements(p, met);
+  std::sort(met.begin(), met.end());
+  met.erase(std::unique(met.begin(), met.end()), met.end());
+  if (met.size() >= 2) cell_met_.push_back({p, std::move(met)});
 }
 
-// P2 of the cells: corners, curves, patches and volumes they meet.
-void judge_cells_p2(Judge& j, const PowerDiagram& d, const Crossings& x, const Restricted& rs,
-                    std::map<int, std::vector<Elem>>& cell_met) {
-  for (const auto& [v, cs] : rs.cell_curves)
-    for (int c : cs) cell_met[v].push_back({1, c});
-  for (size_t f = 0; f < d.edges.size(); ++f)
-    for (int v : d.edges[f].key)
-      for (const auto& [p, cnt] : rs.edge_patch_hits[f]) cell_met[v].push_back({2, p});
-  for (int c = 0; c < d.cell_count(); ++c) {
-    const int vol = x.cell_volume[c];
-    if (d.finite(c) && vol >= 0)
-      for (int y : d.cells[c]) cell_met[y].push_back({3, vol});
-  }
-  for (auto& [v, met] : cell_met) {
-    for (size_t a = 0, n = met.size(); a < n; ++a)
-      if (met[a].first == 1)
-        for (int p : j.ctx.inc.curve_patches[met[a].second]) met.push_back({2, p});
-    for (size_t a = 0, n = met.size(); a < n; ++a)
-      if (met[a].first == 2)
-        for (int vol : j.ctx.psc.patches[met[a].second].volumes)
-          if (vol >= 0) met.push_back({3, vol});
-    j.p2(3, std::move(met), {v}, "the Voronoi cell of vertex " + std::to_string(v));
-  }
+void CellJudge::judge_cells_p2() {
+  for (auto& [p, met] : cell_met_) j_.p2(3, std::move(met), {p}, "the Voronoi cell of vertex " + std::to_string(p));
+  cell_met_.clear();
 }
 
 }  // namespace
@@ -504,11 +543,9 @@ void judge_cells_p2(Judge& j, const PowerDiagram& d, const Crossings& x, const R
 FaceCounts judge_facets_and_cells(Judge& j, const PowerDiagram& d, const InputComplex& in, const Walks& w,
                                   const Crossings& x, const std::vector<Seg>& segs, const Restricted& rs) {
   CellJudge cj(j, d, in, w, x, segs, rs);
-  const auto& psc = j.ctx.psc;
-  for (size_t k = 0; k < psc.corners.size(); ++k) cj.cell_met[w.corner_cells[k]].push_back({0, static_cast<int>(k)});
   for (int p = 0; p < static_cast<int>(d.sites.size()); ++p)
     if (d.present[p]) cj.judge_cell(p);
-  judge_cells_p2(j, d, x, rs, cj.cell_met);
+  cj.judge_cells_p2();
   return {cj.facets_checked};
 }
 

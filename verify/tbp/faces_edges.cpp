@@ -8,11 +8,11 @@
 namespace delpsc::tbp {
 namespace {
 
-// Crossings per patch (each a point of one triangle's interior: the moved
-// input meets no Voronoi edge on a triangle's boundary).
-std::map<int, int> crossings_per_patch(const InputComplex& in, const EdgeHits& eh) {
+// Crossings per patch, by patch (each a point of one triangle's interior:
+// the moved input meets no Voronoi edge on a triangle's boundary).
+std::map<int, int> crossings_per_patch(const InputComplex& in, const Crossings& x, int f) {
   std::map<int, int> n;
-  for (const auto& h : eh.hits) n[in.tri_patch[h.first]]++;
+  for (int h = 0; h < x.count(f); ++h) n[in.tri_patch[x.tri(f, h)]]++;
   return n;
 }
 
@@ -32,21 +32,19 @@ void judge_voronoi_edges(Judge& j, const PowerDiagram& d, const InputComplex& in
   const Psc& psc = j.ctx.psc;
   const int nvol = static_cast<int>(psc.volumes.size());
   for (int c = 0; c < d.cell_count(); ++c)
-    if (d.finite(c) && x.cell_volume[c] >= 0) rs.tets[sorted_key(d.cells[c])] = x.cell_volume[c];
+    if (d.finite(c) && x.cell_volume[c] >= 0) rs.tets.push_back({sorted_key(d.cells[c]), x.cell_volume[c]});
+  std::sort(rs.tets.begin(), rs.tets.end());
   rs.patch_triangles.assign(psc.patches.size(), {});
-  rs.edge_patch_hits.assign(d.edges.size(), {});
-  for (size_t f = 0; f < d.edges.size(); ++f) {
-    const EdgeHits& eh = x.edges[f];
-    if (eh.hits.empty()) continue;  // inside one volume or none: nothing to judge
+  for (int f = 0; f < static_cast<int>(d.edges.size()); ++f) {
+    if (x.count(f) == 0) continue;  // inside one volume or none: nothing to judge
     const auto& key = d.edges[f].key;
     const std::vector<int> simplex(key.begin(), key.end());
     const std::string face = "the Voronoi edge dual to triangle " + simplex_text(key);
-    const auto per_patch = crossings_per_patch(in, eh);
+    const auto per_patch = crossings_per_patch(in, x, f);
     std::vector<Elem> met;
     for (const auto& [p, n] : per_patch) {
       rs.patch_triangles[p].insert(key);
       met.push_back({2, p});
-      rs.edge_patch_hits[f].push_back({p, n});
       if (n > 1)
         j.violation(1, 2, "edge-meets-patch-more-than-once", patch_name(p), simplex,
                     face + " meets " + patch_name(p) + " " + std::to_string(n) + " times");

@@ -109,20 +109,23 @@ int locate(const PowerDiagram& d, const Point3& x, int start, PredicateStats* st
 
 // ---- 3. Crossings ---------------------------------------------------------
 
-// A Voronoi edge's crossings of input triangles (each a point inside one
-// triangle of the moved input), ordered exactly from c0 to c1.
-struct EdgeHits {
-  std::vector<std::pair<int, double>> hits;  // (global triangle, rounded position along the edge)
-  int cnode_first = 0;
-};
+// Every Voronoi edge's crossings of input triangles (each a point inside one
+// triangle of the moved input), ordered exactly from c0 to c1, stored flat:
+// edge f's crossings are h = 0 .. count(f) - 1, crossing (f, h) is c-node
+// cnode(f, h).
 struct Crossings {
-  std::vector<EdgeHits> edges;   // per Voronoi edge
+  std::vector<int> hit_off{0};   // per Voronoi edge f: its crossings start at hit_off[f]
+  std::vector<int> hit_tri;      // the global input triangle of each crossing
+  int cnode_base = 0;            // c-node of the first crossing
   int next_cnode = 0;            // first id after the c-nodes: Voronoi vertex c is next_cnode + c
   int boundary_crossings = 0;    // residual zeros the perturbation left (none for proper triangles)
   long perturbed = 0;            // decisions the perturbation took
   std::vector<int> cell_volume;  // per Delaunay cell: the volume of its Voronoi vertex, -1 outside
   int label_conflicts = 0;
   int unlabelled = 0;            // finite cells no walk from the rays reached
+  int count(int f) const { return hit_off[f + 1] - hit_off[f]; }
+  int tri(int f, int h) const { return hit_tri[hit_off[f] + h]; }
+  int cnode(int f, int h) const { return cnode_base + hit_off[f] + h; }
   int vnode(int cell) const { return next_cnode + cell; }
 };
 Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, int cnode_base);
@@ -159,8 +162,7 @@ struct Judge {
 struct Restricted {
   std::vector<std::set<std::array<int, 2>>> curve_edges;
   std::vector<std::set<std::array<int, 3>>> patch_triangles;
-  std::map<std::array<int, 4>, int> tets;  // sorted tet -> volume
-  std::vector<std::vector<std::pair<int, int>>> edge_patch_hits;  // per Voronoi edge: (patch, crossings)
+  std::vector<std::pair<std::array<int, 4>, int>> tets;  // (sorted tet, volume), sorted
   std::map<std::array<int, 2>, std::vector<int>> facet_curves;    // Delaunay edge -> curves its facet crosses
   std::map<int, std::set<int>> cell_curves;                       // mesh vertex -> curves its cell meets
 };
