@@ -260,7 +260,7 @@ CheckResult check_manifold(const VerifyContext& ctx) {
       if (t.patch >= 0) uses.push_back({sorted_key(t.v), t.patch});
     const auto g = group_keys(uses);
     for (size_t i = 0; i < g.keys.size(); ++i) {
-      auto owners = g.owners[i];
+      std::vector<int> owners(g.owners[i].begin(), g.owners[i].end());
       std::sort(owners.begin(), owners.end());
       owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
       if (owners.size() > 1)
@@ -274,7 +274,7 @@ CheckResult check_manifold(const VerifyContext& ctx) {
       if (t.volume >= 0) uses.push_back({sorted_key(t.v), t.volume});
     const auto g = group_keys(uses);
     for (size_t i = 0; i < g.keys.size(); ++i) {
-      auto owners = g.owners[i];
+      std::vector<int> owners(g.owners[i].begin(), g.owners[i].end());
       std::sort(owners.begin(), owners.end());
       owners.erase(std::unique(owners.begin(), owners.end()), owners.end());
       if (owners.size() > 1)

@@ -5,7 +5,6 @@
 // with where it lies.
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <sstream>
 
 #include "verify/context.h"
@@ -24,8 +23,9 @@ std::string fmt(double x) {
 
 // Unique (vertex, element) pairs of a stratum, so a vertex shared by many
 // cells is judged (and reported) once per element.
+template <typename VerticesOf>
 std::vector<std::array<int, 2>> vertex_element_pairs(const std::vector<std::vector<int>>& cells_per_element,
-                                                     const std::function<std::vector<int>(int)>& vertices_of) {
+                                                     const VerticesOf& vertices_of) {
   std::vector<std::array<int, 2>> pairs;
   for (size_t e = 0; e < cells_per_element.size(); ++e)
     for (int cell : cells_per_element[e])
@@ -62,7 +62,7 @@ CheckResult check_vertices(const VerifyContext& ctx) {
   }
 
   for (const auto& [v, c] : vertex_element_pairs(ctx.curve_edges, [&](int e) {
-         return std::vector<int>(m.edges[e].v.begin(), m.edges[e].v.end());
+         return m.edges[e].v;
        })) {
     const double d = ctx.geometry.curve_distance(c, m.points[v]);
     max_curve = std::max(max_curve, d);
@@ -72,12 +72,14 @@ CheckResult check_vertices(const VerifyContext& ctx) {
                       " diagonals off the curve");
   }
 
+  std::vector<std::array<int, 2>> on_pairs;  // (vertex, patch) with the vertex on the patch
   for (const auto& [v, p] : vertex_element_pairs(ctx.patch_triangles, [&](int t) {
-         return std::vector<int>(m.triangles[t].v.begin(), m.triangles[t].v.end());
+         return m.triangles[t].v;
        })) {
     const double d = ctx.geometry.patch_distance(p, m.points[v]);
     max_patch = std::max(max_patch, d);
-    if (!on_patch(ctx, p, m.points[v], d))
+    if (on_patch(ctx, p, m.points[v], d)) on_pairs.push_back({v, p});
+    else
       add_finding(r, ctx, "vertex-off-patch", patch_name(p), {v},
                   "vertex " + std::to_string(v) + " of the mesh of " + patch_name(p) + " is " + fmt(d / diag) +
                       " diagonals off the patch");
@@ -88,13 +90,12 @@ CheckResult check_vertices(const VerifyContext& ctx) {
   std::vector<std::vector<char>> on_boundary(ctx.psc.volumes.size());
   for (size_t vol = 0; vol < ctx.psc.volumes.size(); ++vol) {
     on_boundary[vol].assign(m.points.size(), 0);
-    for (int p : ctx.inc.volume_patches[vol])
-      for (int t : ctx.patch_triangles[p])
-        for (int v : m.triangles[t].v)
-          if (on_patch(ctx, p, m.points[v], ctx.geometry.patch_distance(p, m.points[v]))) on_boundary[vol][v] = 1;
+    const auto& patches = ctx.inc.volume_patches[vol];
+    for (const auto& [v, p] : on_pairs)
+      if (std::find(patches.begin(), patches.end(), p) != patches.end()) on_boundary[vol][v] = 1;
   }
   for (const auto& [v, vol] : vertex_element_pairs(ctx.volume_tets, [&](int t) {
-         return std::vector<int>(m.tets[t].v.begin(), m.tets[t].v.end());
+         return m.tets[t].v;
        })) {
     if (on_boundary[vol][v]) continue;
     const int inside = in_volume_exact(ctx, vol, m.points[v]);

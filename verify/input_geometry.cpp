@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -22,6 +23,9 @@ using T3 = K::Triangle_3;
 using Tris = std::vector<T3>;
 using Primitive = CGAL::AABB_triangle_primitive<K, Tris::const_iterator>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+using S3 = K::Segment_3;
+using Segs = std::vector<S3>;
+using SegmentTree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_segment_primitive<K, Segs::const_iterator>>>;
 
 P3 cg(const Point3& p) { return P3(p[0], p[1], p[2]); }
 Point3 pl(const P3& p) { return {p.x(), p.y(), p.z()}; }
@@ -73,6 +77,12 @@ struct InputGeometry::Impl {
   std::vector<int> all_patch;  // patch of each triangle of `all`
   std::vector<int> all_index;  // its index within the patch
   std::vector<std::vector<double>> curve_arc;  // cumulative length at each curve vertex (closed: one more)
+  // Every curve segment (of positive length), with its curve and index, in
+  // curve order: nearest_curve's candidates.
+  Segs segs;
+  std::vector<std::array<int, 2>> seg_id;
+  SegmentTree seg_tree;
+  std::vector<int> pointlike_curves;  // with a segment of length zero, or none: always scanned
 
   // Closest point on segment a-b to p: (squared distance, parameter in [0,1]).
   static std::pair<double, double> seg_closest(const Point3& a, const Point3& b, const Point3& p) {
@@ -192,7 +202,8 @@ struct InputGeometry::Impl {
 
 InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
   impl_->psc = &psc;
-  diagonal_ = bounding_box(psc.vertices).diagonal();
+  box_ = bounding_box(psc.vertices);
+  diagonal_ = box_.diagonal();
   for (size_t pi = 0; pi < psc.patches.size(); ++pi) {
     auto tree = std::make_unique<TriangleTree>();
     for (const auto& tr : psc.patches[pi].triangles) {
@@ -217,6 +228,21 @@ InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
                                            (a[2] - b[2]) * (a[2] - b[2])));
     }
     impl_->curve_arc.push_back(arc);
+    if (c.edge_count() <= 0) impl_->pointlike_curves.push_back(static_cast<int>(&c - psc.curves.data()));
+    for (int i = 0; i < c.edge_count(); ++i) {
+      const S3 sg(cg(psc.vertices[c.vertices[i]]), cg(psc.vertices[c.vertices[(i + 1) % n]]));
+      if (sg.is_degenerate()) {
+        impl_->pointlike_curves.push_back(static_cast<int>(&c - psc.curves.data()));
+        continue;
+      }
+      impl_->segs.push_back(sg);
+      impl_->seg_id.push_back({static_cast<int>(&c - psc.curves.data()), i});
+    }
+  }
+  if (!impl_->segs.empty()) {
+    impl_->seg_tree.insert(impl_->segs.begin(), impl_->segs.end());
+    impl_->seg_tree.build();
+    impl_->seg_tree.accelerate_distance_queries();
   }
 }
 InputGeometry::~InputGeometry() = default;
@@ -242,11 +268,25 @@ std::pair<int, double> InputGeometry::nearest_patch(const Point3& p) const {
   const auto [x, id] = impl_->all.tree.closest_point_and_primitive(cg(p));
   return {impl_->all_patch[id - impl_->all.tris.begin()], std::sqrt(CGAL::squared_distance(x, cg(p)))};
 }
+// The curve of least distance, the first in curve order on a tie, as a scan
+// of every curve would give: the segment tree finds the least distance, and
+// only the curves with a segment whose box reaches a little past it are scanned.
 std::pair<int, double> InputGeometry::nearest_curve(const Point3& p) const {
   std::pair<int, double> best{-1, std::numeric_limits<double>::infinity()};
-  for (size_t c = 0; c < impl_->psc->curves.size(); ++c) {
-    const double d = curve_distance(static_cast<int>(c), p);
-    if (d < best.second) best = {static_cast<int>(c), d};
+  std::vector<int> curves = impl_->pointlike_curves;
+  if (!impl_->segs.empty()) {
+    const double d = std::sqrt(CGAL::to_double(impl_->seg_tree.squared_distance(cg(p))));
+    const double r = d * (1 + 1e-9) + 1e-12 * diagonal_;
+    const CGAL::Bbox_3 box(p[0] - r, p[1] - r, p[2] - r, p[0] + r, p[1] + r, p[2] + r);
+    std::vector<Segs::const_iterator> near;
+    impl_->seg_tree.all_intersected_primitives(box, std::back_inserter(near));
+    for (auto it : near) curves.push_back(impl_->seg_id[it - impl_->segs.begin()][0]);
+  }
+  std::sort(curves.begin(), curves.end());
+  curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
+  for (int c : curves) {
+    const double d = curve_distance(c, p);
+    if (d < best.second) best = {c, d};
   }
   return best;
 }

@@ -50,6 +50,8 @@ class InputGeometry {
   ~InputGeometry();
 
   double diagonal() const { return diagonal_; }
+  // The input vertices' bounding box.
+  const Box3& box() const { return box_; }
   double patch_distance(int patch, const Point3& p) const;
   Point3 patch_closest(int patch, const Point3& p) const;
   double curve_distance(int curve, const Point3& p) const;
@@ -74,6 +76,7 @@ class InputGeometry {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   double diagonal_ = 0;
+  Box3 box_;
 };
 
 }  // namespace delpsc

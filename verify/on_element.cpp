@@ -66,15 +66,18 @@ bool on_some_corner(const VerifyContext& ctx, const Point3& p) {
 
 int in_volume_exact(const VerifyContext& ctx, int vol, const Point3& p) {
   const auto& psc = ctx.psc;
-  for (int q : ctx.inc.volume_patches[vol])
-    if (psc.patches[q].volumes[0] != psc.patches[q].volumes[1] && on_patch(ctx, q, p, ctx.geometry.patch_distance(q, p)))
-      return 1;
+  // Farther than tol and two bands from every patch: on none of them (each
+  // patch's floating distance is at least this one's, up to rounding).
+  const double near = ctx.tol + 2 * kBand * ctx.geometry.diagonal();
+  if (const auto [nearest, d] = ctx.geometry.nearest_patch(p); nearest >= 0 && d <= near)
+    for (int q : ctx.inc.volume_patches[vol])
+      if (psc.patches[q].volumes[0] != psc.patches[q].volumes[1] && on_patch(ctx, q, p, ctx.geometry.patch_distance(q, p)))
+        return 1;
   // Generic directions (no symmetry of a box or a grid lines up with them).
   static const double kDirections[][3] = {{0.5773, 0.6123, 0.5402}, {-0.3312, 0.8127, -0.4793}, {0.7071, -0.2236, 0.6708},
                                           {-0.6180, -0.4472, 0.6458}, {0.1234, 0.9512, 0.2828}};
-  Point3 lo = psc.vertices[0], hi = psc.vertices[0];
-  for (const auto& v : psc.vertices)
-    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+  const Point3& lo = ctx.geometry.box().min;
+  const Point3& hi = ctx.geometry.box().max;
   double reach = 2 * ctx.geometry.diagonal() + 1;
   for (int k = 0; k < 3; ++k) reach += std::abs(p[k] - 0.5 * (lo[k] + hi[k]));
   const auto& V = psc.vertices;

@@ -17,24 +17,55 @@ std::array<int, N> sorted_key(std::array<int, N> a) {
 
 inline std::array<int, 2> edge_key(int a, int b) { return a < b ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a}; }
 
+// A read-only view of one group's owners.
+struct OwnerSpan {
+  const int* b;
+  const int* e;
+  size_t size() const { return static_cast<size_t>(e - b); }
+  int operator[](size_t i) const { return b[i]; }
+  const int* begin() const { return b; }
+  const int* end() const { return e; }
+};
+
+// The owners of every group, stored flat (one allocation, not one per key).
+struct OwnerLists {
+  std::vector<int> off{0}, flat;
+  size_t size() const { return off.size() - 1; }
+  OwnerSpan operator[](size_t i) const { return {flat.data() + off[i], flat.data() + off[i + 1]}; }
+  struct iterator {
+    const OwnerLists* lists;
+    size_t i;
+    OwnerSpan operator*() const { return (*lists)[i]; }
+    iterator& operator++() {
+      ++i;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return i != o.i; }
+  };
+  iterator begin() const { return {this, 0}; }
+  iterator end() const { return {this, size()}; }
+};
+
 // (key, owner) pairs grouped by key: the owners of each distinct key in order.
 template <size_t N>
 struct KeyGroups {
   std::vector<std::array<int, N>> keys;
-  std::vector<std::vector<int>> owners;
+  OwnerLists owners;
 };
 
 template <size_t N>
 KeyGroups<N> group_keys(std::vector<std::pair<std::array<int, N>, int>> items) {
   std::sort(items.begin(), items.end());
   KeyGroups<N> g;
+  g.owners.flat.reserve(items.size());
   for (size_t i = 0; i < items.size(); ++i) {
     if (i == 0 || items[i].first != items[i - 1].first) {
+      if (i > 0) g.owners.off.push_back(static_cast<int>(i));
       g.keys.push_back(items[i].first);
-      g.owners.emplace_back();
     }
-    g.owners.back().push_back(items[i].second);
+    g.owners.flat.push_back(items[i].second);
   }
+  if (!items.empty()) g.owners.off.push_back(static_cast<int>(items.size()));
   return g;
 }
 
