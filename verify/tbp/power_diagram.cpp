@@ -18,7 +18,10 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Gt = CGAL::Robust_weighted_circumcenter_filtered_traits_3<K>;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, Gt, CGAL::Regular_triangulation_vertex_base_3<Gt>>;
-using Cb = CGAL::Triangulation_cell_base_with_info_3<int, Gt, CGAL::Regular_triangulation_cell_base_3<Gt>>;
+// Hidden points are not kept (no removal follows): the cells stay smaller.
+using Cb = CGAL::Triangulation_cell_base_with_info_3<
+    int, Gt,
+    CGAL::Regular_triangulation_cell_base_3<Gt, CGAL::Triangulation_cell_base_3<Gt>, CGAL::Discard_hidden_points>>;
 using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
 using Rt = CGAL::Regular_triangulation_3<Gt, Tds>;
 using WP = Rt::Weighted_point;
@@ -34,6 +37,8 @@ void copy_stars(const Rt& rt, int npts, PowerDiagram& d) {
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) vh[v->info()] = v;
   d.adj_off.assign(npts + 1, 0);
   d.star_off.assign(npts + 1, 0);
+  d.adj.reserve(2 * rt.number_of_finite_edges());
+  d.star.reserve(4 * rt.number_of_finite_cells());
   std::vector<VH> adj;
   std::vector<CH> star;
   for (int p = 0; p < npts; ++p) {
@@ -50,14 +55,15 @@ void copy_stars(const Rt& rt, int npts, PowerDiagram& d) {
   }
 }
 
-}  // namespace
-
-PowerDiagram build_power_diagram(const StratifiedMesh& m, const std::vector<Point3>& queries) {
-  PowerDiagram d;
+// Everything that needs the triangulation itself; it is freed before the
+// orthocenters are computed, so the two never take memory at once.
+void copy_triangulation(const StratifiedMesh& m, const std::vector<Point3>& queries, PowerDiagram& d) {
   const int npts = static_cast<int>(m.points.size());
   Rt rt;
   {
     std::vector<std::pair<WP, int>> pts;
+    pts.reserve(npts);
+    d.sites.reserve(npts);
     for (int i = 0; i < npts; ++i) {
       const double w = m.weights[i];
       pts.push_back({WP(BP(m.points[i][0], m.points[i][1], m.points[i][2]), w * w), i});
@@ -66,24 +72,18 @@ PowerDiagram build_power_diagram(const StratifiedMesh& m, const std::vector<Poin
     rt.insert(pts.begin(), pts.end());
   }
   d.dimension = rt.dimension();
-  if (d.dimension < 3) return d;
+  if (d.dimension < 3) return;
   d.present.assign(npts, 0);
   for (auto v = rt.finite_vertices_begin(); v != rt.finite_vertices_end(); ++v) d.present[v->info()] = 1;
 
   int ncells = 0;
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c) c->info() = ncells++;
   d.cells.resize(ncells);
-  d.ortho.assign(ncells, {0, 0, 0});
   for (auto c = rt.all_cells_begin(); c != rt.all_cells_end(); ++c)
     for (int j = 0; j < 4; ++j) d.cells[c->info()][j] = vertex_id(rt, c->vertex(j));
-  // Orthocenters certified to within rounding (CGAL's rt.dual(c) may be far
-  // off on a sliver): the rounded Voronoi edges propose the exact tests.
-  for (auto c = rt.finite_cells_begin(); c != rt.finite_cells_end(); ++c) {
-    const auto& k = d.cells[c->info()];
-    d.ortho[c->info()] = power_orthocenter(d.sites[k[0]], d.sites[k[1]], d.sites[k[2]], d.sites[k[3]]);
-  }
 
   d.facet_edge.assign(static_cast<size_t>(ncells) * 4, -1);
+  d.edges.reserve(rt.number_of_finite_facets());
   for (auto f = rt.finite_facets_begin(); f != rt.finite_facets_end(); ++f) {
     CH c = f->first;
     int i = f->second;
@@ -116,6 +116,22 @@ PowerDiagram build_power_diagram(const StratifiedMesh& m, const std::vector<Poin
     d.located[q] = v->info();
     hint = v->cell();
   }
+}
+
+}  // namespace
+
+PowerDiagram build_power_diagram(const StratifiedMesh& m, const std::vector<Point3>& queries) {
+  PowerDiagram d;
+  copy_triangulation(m, queries, d);
+  if (d.dimension < 3) return d;
+  // Orthocenters certified to within rounding (CGAL's rt.dual(c) may be far
+  // off on a sliver): the rounded Voronoi edges propose the exact tests.
+  d.ortho.assign(d.cells.size(), {0, 0, 0});
+  for (int c = 0; c < d.cell_count(); ++c)
+    if (d.finite(c)) {
+      const auto& k = d.cells[c];
+      d.ortho[c] = power_orthocenter(d.sites[k[0]], d.sites[k[1]], d.sites[k[2]], d.sites[k[3]]);
+    }
   return d;
 }
 
