@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "fuzz/oracle_property.h"
 #include "mesher/delpsc_mesher.h"
 #include "psc/validate.h"
 #include "verify/verify.h"
@@ -114,7 +115,7 @@ void judge_certify(const Psc& psc, const FuzzOptions& options, const VerifyRepor
 const std::vector<std::string>& fuzz_property_names() {
   static const std::vector<std::string> names = {"generator-valid", "expected-on-input",        "terminates",
                                                  "t1-t2",           "tbp-implies-homeomorphic", "certify",
-                                                 "deterministic",   "no-exception"};
+                                                 "oracle-agrees",   "deterministic",            "no-exception"};
   return names;
 }
 
@@ -218,6 +219,8 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
         if (t12.empty() && tbp && tbp->status == CheckStatus::Undecided && !topology.empty())
           undecided("tbp-implies-homeomorphic", at + "topology fails and " + undecided_checks(report, {"tbp"}));
         if (finest) judge_certify(psc, options, report, at, out, fail, undecided);
+        if (out.mesh_vertices < kOracleMaxVertices && !out.fails("oracle-agrees"))
+          if (const std::string o = oracle_property_message(psc, result.mesh); !o.empty()) fail("oracle-agrees", at + o);
         if (h == 0 && options.check_determinism) {
           const MeshResult again = mesh_psc(psc, params);
           if (!same_mesh(result.mesh, again.mesh))

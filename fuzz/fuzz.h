@@ -43,6 +43,9 @@ struct FuzzOptions {
 //                      --certify` delivers. DelPSC's theorem promises a
 //                      homeomorphic mesh only for lambda small enough, so a
 //                      coarse mesh that is not yet homeomorphic is no failure.
+//   oracle-agrees      at every lambda whose mesh has fewer than 5000 vertices:
+//                      tbp's restricted Delaunay complex is the oracle's
+//                      (fuzz/oracle_property.h)
 //   deterministic      meshing twice gives identical output
 //   no-exception       nothing threw (a message names the exception)
 const std::vector<std::string>& fuzz_property_names();

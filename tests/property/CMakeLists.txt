@@ -49,3 +49,6 @@ endforeach()
 # tbp's restricted Delaunay complex against the independent oracle (verify/oracle).
 delpsc_add_gtest(oracle_properties LABELS property SOURCES test_oracle_property.cpp
   LIBS delpsc_oracle delpsc_fuzz delpsc_verify delpsc_mesher delpsc_generators rapidcheck)
+# The fuzz property oracle-agrees, provoked by mismatched complexes.
+delpsc_add_gtest(fuzz_oracle LABELS property oracle SOURCES test_fuzz_oracle.cpp
+  LIBS delpsc_fuzz delpsc_oracle delpsc_verify delpsc_mesher delpsc_generators)
