@@ -72,6 +72,7 @@ int run_info(const InfoArgs& args) {
     print_box(s["bounding_box"]);
     if (!s["has_weights"].get<bool>()) std::cout << "  no weights in this file (the tbp check cannot run on it)\n";
     if (!s["labels_trusted"].get<bool>()) std::cout << "  labels are not delpsc's: checkers assign cells by geometry\n";
+    for (const auto& note : s["reader_notes"]) std::cout << "  " << note.get<std::string>() << "\n";
     return kExitOk;
   }
   const Psc psc = is_surface_file(args.file) ? import_surface(args.file) : read_psc_json(args.file);

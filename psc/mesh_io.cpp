@@ -76,6 +76,7 @@ nlohmann::json mesh_summary(const StratifiedMesh& mesh) {
       {"bounding_box", {{"min", box.min}, {"max", box.max}}},
       {"has_weights", mesh.has_weights},
       {"labels_trusted", mesh.labels_trusted},
+      {"reader_notes", mesh.reader_notes},
   };
 }
 

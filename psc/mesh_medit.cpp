@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "psc/claimed_count.h"
@@ -22,16 +23,24 @@ int min_fields(const std::string& section) {
 // The first line a delpsc-written file carries: its labels are ours.
 constexpr const char* kSignature = "# delpsc stratified mesh";
 
+// Whitespace-separated tokens with the line each came from; '#' starts a
+// comment to the end of its line.
 class Tokens {
  public:
   Tokens(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
   bool next(std::string& tok) {
-    while (in_ >> tok) {
-      if (tok[0] != '#') return true;
-      std::string rest;
-      std::getline(in_, rest);  // comment to end of line
+    while (true) {
+      if (line_stream_ >> tok) {
+        if (tok[0] != '#') return true;
+        line_stream_.setstate(std::ios::eofbit);  // the rest of the line is a comment
+        continue;
+      }
+      std::string line;
+      if (!std::getline(in_, line)) return false;
+      ++line_;
+      line_stream_.clear();
+      line_stream_.str(line);
     }
-    return false;
   }
   std::string word(const std::string& what) {
     std::string t;
@@ -53,14 +62,35 @@ class Tokens {
     if (!std::isfinite(v)) fail(what + " is not finite: '" + t + "'");
     return v;
   }
-  [[noreturn]] void fail(const std::string& message) const {
-    throw InputError("medit-syntax", source_, source_ + ": " + message);
+  int line() const { return line_; }
+  [[noreturn]] void fail(const std::string& message, const std::string& rule = "medit-syntax") const {
+    throw InputError(rule, source_, source_ + " line " + std::to_string(line_) + ": " + message + " [" + rule + "]");
   }
 
  private:
   std::istream& in_;
   std::string source_;
+  std::istringstream line_stream_;
+  int line_ = 0;
 };
+
+// Standard Medit sections delpsc reads past (MMG and Gmsh write them): the
+// numbers in one record. Their records are parsed, so a malformed one is
+// refused, and then dropped.
+int skipped_section_fields(const std::string& key) {
+  static const std::map<std::string, int> fields = {
+      {"Ridges", 1},           {"RequiredVertices", 1},       {"RequiredEdges", 1},
+      {"RequiredTriangles", 1}, {"RequiredTetrahedra", 1},    {"Normals", 3},
+      {"Tangents", 3},         {"NormalAtVertices", 2},       {"NormalAtTriangleVertices", 3},
+      {"TangentAtVertices", 2}, {"TangentAtEdges", 3}};
+  const auto it = fields.find(key);
+  return it == fields.end() ? -1 : it->second;
+}
+
+// Cells delpsc cannot judge: a mesh with them is not simplicial.
+bool is_non_simplicial_section(const std::string& key) {
+  return key == "Quadrilaterals" || key == "Hexahedra" || key == "Prisms" || key == "Pyramids";
+}
 
 void write_section_header(std::FILE* f, const char* name, size_t count) {
   std::fprintf(f, "\n%s\n%zu\n", name, count);
@@ -181,10 +211,19 @@ StratifiedMesh read_medit(const std::string& path) {
     } else if (key == "End") {
       ended = true;
       break;
+    } else if (is_non_simplicial_section(key)) {
+      tok.fail("section " + key + ": delpsc judges simplicial meshes only (vertices, edges, triangles, tetrahedra)",
+               "medit-non-simplicial");
+    } else if (const int fields = skipped_section_fields(key); fields > 0) {
+      const int line = tok.line();
+      const size_t n = count_of(key);
+      for (size_t i = 0; i < n; ++i)
+        for (int f = 0; f < fields; ++f) tok.real(key + " record " + std::to_string(i + 1));
+      mesh.reader_notes.push_back(key + " (line " + std::to_string(line) + "): " + std::to_string(n) +
+                                  " records read and not used");
     } else {
-      // Other Medit sections (Normals, Ridges, Quadrilaterals, ...): a count
-      // and records of unknown width. We cannot skip them safely: say so.
-      tok.fail("unsupported section '" + key + "' (delpsc reads Vertices, Corners, Edges, Triangles, Tetrahedra)");
+      tok.fail("unknown section '" + key + "' (delpsc reads Vertices, Corners, Edges, Triangles, Tetrahedra and "
+               "reads past Ridges, Required*, Normals, Tangents, NormalAt*, TangentAt*)");
     }
   }
   if (!ended) tok.fail("the file ends without 'End' (truncated?)");

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include "psc/psc.h"
@@ -32,6 +33,8 @@ struct StratifiedMesh {
   // False when element labels are not this project's (a foreign .mesh):
   // a checker must assign cells to elements by geometry.
   bool labels_trusted = true;
+  // What the reader read but does not use ("Normals: 120 records skipped").
+  std::vector<std::string> reader_notes;
 };
 
 }  // namespace delpsc

@@ -104,6 +104,25 @@ TEST(MeshIo, ForeignMeditIsReadWithUntrustedLabels) {
   EXPECT_EQ(m.point_dimension[0], -1);
 }
 
+// An MMG-style file: the standard sections delpsc does not use are read
+// (each record parsed) and skipped, and the reader says so.
+TEST(MeshIo, MeditSkipsStandardSectionsItDoesNotUse) {
+  const std::string path = temp_path("mmg.mesh");
+  std::ofstream(path) << "MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 1\n1 0 0 1\n0 1 0 1\n0 0 1 1\n"
+                         "RequiredVertices\n2\n1\n2\nEdges\n1\n1 2 5\nRidges\n1\n1\nRequiredEdges\n1\n1\n"
+                         "Triangles\n1\n1 2 3 7\nNormals\n1\n0 0 1\nNormalAtVertices\n1\n1 1\n"
+                         "Tangents\n1\n1 0 0\nTangentAtVertices\n1\n2 1\nTetrahedra\n1\n1 2 3 4 1\nEnd\n";
+  const StratifiedMesh m = read_mesh(path);
+  EXPECT_EQ(m.points.size(), 4u);
+  EXPECT_EQ(m.edges.size(), 1u);
+  EXPECT_EQ(m.triangles.size(), 1u);
+  EXPECT_EQ(m.tets.size(), 1u);
+  ASSERT_EQ(m.reader_notes.size(), 7u);
+  EXPECT_EQ(m.reader_notes[0], "RequiredVertices (line 9): 2 records read and not used");
+  EXPECT_NE(m.reader_notes[3].find("Normals (line 25)"), std::string::npos) << m.reader_notes[3];
+  EXPECT_EQ(mesh_summary(m)["reader_notes"].size(), 7u);
+}
+
 struct BadFile {
   const char* name;
   const char* content;
@@ -121,6 +140,13 @@ TEST(MeshIo, MalformedFilesAreRejectedWithAReason) {
       {"word.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\nthree\n", "must be an integer"},
       {"garbage.vtu", "this is not xml at all", "not a readable VTK unstructured grid"},
       {"empty.vtu", "", "empty"},
+      {"badnormal.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nNormals\n1\n0 x 1\nEnd\n",
+       "line 8: Normals record 1 must be a number, got 'x' [medit-syntax]"},
+      {"shortridges.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nRidges\n3\n1\n", "file ends"},
+      {"quads.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nQuadrilaterals\n0\nEnd\n",
+       "line 6: section Quadrilaterals: delpsc judges simplicial meshes only"},
+      {"unknown.mesh", "MeshVersionFormatted 2\nDimension 3\nVertices\n1\n0 0 0 0\nFoo\n1\nEnd\n",
+       "line 6: unknown section 'Foo'"},
   };
   for (const BadFile& c : cases) {
     const std::string path = temp_path(c.name);
