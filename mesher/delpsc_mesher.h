@@ -55,7 +55,7 @@ struct MeshBudgets {
   // Sliver exudation stops after this share of the time spent before it (a
   // safety net: its work is bounded anyway, and stopping on time makes the
   // output depend on the machine's speed; the report says when it happened).
-  double exude_time_share = 2.0;
+  double exude_time_share = 10.0;
 };
 
 struct MeshParameters {
