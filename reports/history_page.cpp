@@ -1,4 +1,5 @@
 #include "reports/history_page.h"
+#include "reports/html_escape.h"
 
 #include <algorithm>
 #include <map>
@@ -15,17 +16,6 @@ using nlohmann::json;
 constexpr size_t kSlowest = 5;   // cases drawn in the time plot
 constexpr size_t kColumns = 14;  // nights shown per case
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 bool green(const std::string& verdict) { return verdict == "pass" || verdict == "xfail"; }
 
@@ -104,24 +94,24 @@ std::string case_table(const std::vector<json>& nights) {
   std::ostringstream h;
   h << "<table id=\"cases\"><tr><th>picture</th><th>case</th><th>verdict</th><th>since</th><th>seconds</th>"
        "<th>vertices</th>";
-  for (size_t i = first; i < nights.size(); ++i) h << "<th>" << esc(nights[i].value("night", "")) << "</th>";
+  for (size_t i = first; i < nights.size(); ++i) h << "<th>" << html_escape(nights[i].value("night", "")) << "</th>";
   h << "</tr>\n";
   const std::string previous = nights.size() > 1 ? nights[nights.size() - 2].value("night", "") : "";
   for (const std::string& id : case_order(nights)) {
     const json& c = last["cases"][id];
     const std::string v = c.value("verdict", "?");
     const bool newly = !green(v) && nights.size() > 1 && green(verdict_of(nights[nights.size() - 2], id));
-    const std::string page = esc(night + "/cases/" + id + ".html");
+    const std::string page = html_escape(night + "/cases/" + id + ".html");
     h << "<tr" << (newly ? " class=\"newly-failing\"" : "") << "><td>";
     if (c.contains("picture"))
-      h << "<a href=\"" << page << "\"><img class=\"thumb\" src=\"" << esc(night + "/" + c["picture"].get<std::string>())
-        << "\" width=\"120\" alt=\"" << esc(id) << "\"></a>";
-    h << "</td><td><a href=\"" << page << "\">" << esc(id) << "</a>" << (newly ? " <b>newly failing</b>" : "")
-      << "</td><td class=\"" << css(v) << "\">" << esc(v) << "</td><td>" << esc(since(nights, id)) << "</td><td>"
+      h << "<a href=\"" << page << "\"><img class=\"thumb\" src=\"" << html_escape(night + "/" + c["picture"].get<std::string>())
+        << "\" width=\"120\" alt=\"" << html_escape(id) << "\"></a>";
+    h << "</td><td><a href=\"" << page << "\">" << html_escape(id) << "</a>" << (newly ? " <b>newly failing</b>" : "")
+      << "</td><td class=\"" << css(v) << "\">" << html_escape(v) << "</td><td>" << html_escape(since(nights, id)) << "</td><td>"
       << std::to_string(c.value("seconds", 0.0)).substr(0, 6) << "</td><td>" << c.value("vertices", 0L) << "</td>";
     for (size_t i = first; i < nights.size(); ++i) {
       const std::string old = verdict_of(nights[i], id);
-      h << "<td class=\"" << css(old) << "\" title=\"" << esc(nights[i].value("night", "") + ": " + old) << "\"></td>";
+      h << "<td class=\"" << css(old) << "\" title=\"" << html_escape(nights[i].value("night", "") + ": " + old) << "\"></td>";
     }
     h << "</tr>\n";
   }
@@ -154,10 +144,10 @@ void write_history_page(const json& history, const std::string& dir) {
   }
   const json& last = nights.back();
   const std::string night = last.value("night", "");
-  h << "<p>" << nights.size() << " nights, " << esc(nights.front().value("night", "")) << " (night 1) to "
-    << "<a href=\"" << esc(night) << "/index.html\">" << esc(night) << "</a> (night " << nights.size() << "):";
-  for (const auto& [v, n] : last["counts"].items()) h << " " << n.get<int>() << " " << esc(v);
-  h << "</p>\n" << trend_plots(nights) << "<h2>Cases of " << esc(night) << "</h2>\n" << case_table(nights)
+  h << "<p>" << nights.size() << " nights, " << html_escape(nights.front().value("night", "")) << " (night 1) to "
+    << "<a href=\"" << html_escape(night) << "/index.html\">" << html_escape(night) << "</a> (night " << nights.size() << "):";
+  for (const auto& [v, n] : last["counts"].items()) h << " " << n.get<int>() << " " << html_escape(v);
+  h << "</p>\n" << trend_plots(nights) << "<h2>Cases of " << html_escape(night) << "</h2>\n" << case_table(nights)
     << "</body></html>\n";
   write_text_atomically(dir + "/history.html", h.str());
 }

@@ -1,4 +1,5 @@
 #include "reports/html_report.h"
+#include "reports/html_escape.h"
 
 #include <iomanip>
 #include <map>
@@ -13,19 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string esc(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string str(const json& j, const char* key, const std::string& fallback = "") {
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : fallback;
@@ -93,52 +81,52 @@ std::string quality_cells(const json& c) {
 std::string case_page(const json& c) {
   std::ostringstream h;
   const std::string id = str(c, "id");
-  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>" << esc(id) << "</title>" << kStyle
-    << "</head><body>\n<p><a href=\"../index.html\">&larr; report</a></p>\n<h1>" << esc(id) << "</h1>\n"
-    << "<p>verdict: <b>" << esc(str(c, "verdict")) << "</b>" << (c.contains("why") ? " &mdash; " + esc(str(c, "why")) : "")
-    << "</p>\n<table><tr><th>source</th><td>" << esc(str(c, "source")) << "</td></tr>\n<tr><th>parameters</th><td><code>"
-    << esc(c.value("params", json::object()).dump()) << "</code></td></tr>\n";
-  if (c.contains("counts")) h << "<tr><th>counts</th><td><code>" << esc(c["counts"].dump()) << "</code></td></tr>\n";
+  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>" << html_escape(id) << "</title>" << kStyle
+    << "</head><body>\n<p><a href=\"../index.html\">&larr; report</a></p>\n<h1>" << html_escape(id) << "</h1>\n"
+    << "<p>verdict: <b>" << html_escape(str(c, "verdict")) << "</b>" << (c.contains("why") ? " &mdash; " + html_escape(str(c, "why")) : "")
+    << "</p>\n<table><tr><th>source</th><td>" << html_escape(str(c, "source")) << "</td></tr>\n<tr><th>parameters</th><td><code>"
+    << html_escape(c.value("params", json::object()).dump()) << "</code></td></tr>\n";
+  if (c.contains("counts")) h << "<tr><th>counts</th><td><code>" << html_escape(c["counts"].dump()) << "</code></td></tr>\n";
   for (const char* step : {"mesh", "verify"})
     if (c.contains(step))
-      h << "<tr><th>" << step << "</th><td>" << esc(str(c[step], "describe")) << ", " << c[step].value("seconds", 0.0)
-        << " s, peak " << c[step].value("peak_rss_kb", 0L) / 1024 << " MiB<br><code>" << esc(str(c[step], "command"))
-        << "</code>" << (c[step].contains("stderr") ? "<pre>" + esc(str(c[step], "stderr")) + "</pre>" : "")
+      h << "<tr><th>" << step << "</th><td>" << html_escape(str(c[step], "describe")) << ", " << c[step].value("seconds", 0.0)
+        << " s, peak " << c[step].value("peak_rss_kb", 0L) / 1024 << " MiB<br><code>" << html_escape(str(c[step], "command"))
+        << "</code>" << (c[step].contains("stderr") ? "<pre>" + html_escape(str(c[step], "stderr")) + "</pre>" : "")
         << "</td></tr>\n";
   h << "</table>\n";
   if (c.contains("mesh") && c["mesh"].contains("report"))
-    h << "<details><summary>mesher run report</summary><pre>" << esc(c["mesh"]["report"].dump(2)) << "</pre></details>\n";
+    h << "<details><summary>mesher run report</summary><pre>" << html_escape(c["mesh"]["report"].dump(2)) << "</pre></details>\n";
 
   if (c.contains("expectations")) {
     h << "<h2>Expectations</h2><table><tr><th>what</th><th>found</th></tr>\n";
     for (const json& e : c["expectations"])
-      h << "<tr><td class=\"" << (e.value("met", false) ? "pass" : "fail") << "\">" << esc(str(e, "what")) << "</td><td>"
-        << esc(e["found"].is_string() ? e["found"].get<std::string>() : e["found"].dump()) << "</td></tr>\n";
+      h << "<tr><td class=\"" << (e.value("met", false) ? "pass" : "fail") << "\">" << html_escape(str(e, "what")) << "</td><td>"
+        << html_escape(e["found"].is_string() ? e["found"].get<std::string>() : e["found"].dump()) << "</td></tr>\n";
     h << "</table>\n";
   }
   if (c.contains("pictures") && !c["pictures"].empty()) {
     h << "<h2>Pictures</h2>\n";
-    for (const json& p : c["pictures"]) h << "<img src=\"" << esc(id + "/" + p.get<std::string>()) << "\" width=\"480\">\n";
+    for (const json& p : c["pictures"]) h << "<img src=\"" << html_escape(id + "/" + p.get<std::string>()) << "\" width=\"480\">\n";
   }
   if (c.contains("checks")) {
     h << "<h2>Checks</h2>\n";
     for (const auto& [name, check] : c["checks"].items()) {
       const std::string status = str(check, "status");
-      h << "<h3>" << esc(name) << ": <span class=\"" << css_class(status) << "\">" << esc(status) << "</span> ("
+      h << "<h3>" << html_escape(name) << ": <span class=\"" << css_class(status) << "\">" << html_escape(status) << "</span> ("
         << check.value("total_findings", 0) << " findings)</h3>\n";
-      if (check.contains("figures")) h << "<p class=\"figures\">" << esc(check["figures"].dump()) << "</p>\n";
+      if (check.contains("figures")) h << "<p class=\"figures\">" << html_escape(check["figures"].dump()) << "</p>\n";
       if (check.contains("findings") && !check["findings"].empty()) {
         h << "<table><tr><th>kind</th><th>element</th><th>simplex</th><th>message</th></tr>\n";
         for (const json& f : check["findings"])
-          h << "<tr><td>" << esc(str(f, "kind")) << "</td><td>" << esc(str(f, "element")) << "</td><td>"
-            << esc(f.value("simplex", json::array()).dump()) << "</td><td>" << esc(str(f, "message")) << "</td></tr>\n";
+          h << "<tr><td>" << html_escape(str(f, "kind")) << "</td><td>" << html_escape(str(f, "element")) << "</td><td>"
+            << html_escape(f.value("simplex", json::array()).dump()) << "</td><td>" << html_escape(str(f, "message")) << "</td></tr>\n";
         h << "</table>\n";
       }
       if (check.contains("details") && check["details"].contains("elements")) {
         h << "<table><tr><th>element</th><th>expected (input)</th><th>found (mesh)</th></tr>\n";
         for (const json& row : check["details"]["elements"]) {
-          h << "<tr><td>" << esc(str(row, "element")) << "</td><td><code>" << esc(row.value("input_betti", json()).dump())
-            << "</code></td><td><code>" << esc(row.value("mesh_betti", json()).dump()) << "</code></td></tr>\n";
+          h << "<tr><td>" << html_escape(str(row, "element")) << "</td><td><code>" << html_escape(row.value("input_betti", json()).dump())
+            << "</code></td><td><code>" << html_escape(row.value("mesh_betti", json()).dump()) << "</code></td></tr>\n";
         }
         h << "</table>\n";
       }
@@ -189,38 +177,38 @@ void write_html_report(const json& results, const json& comparison, const std::s
 
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>delpsc report</title>" << kStyle
-    << "</head><body>\n<h1>delpsc correctness report</h1>\n<p>" << esc(str(results, "created")) << " &middot; "
+    << "</head><body>\n<h1>delpsc correctness report</h1>\n<p>" << html_escape(str(results, "created")) << " &middot; "
     << cases.size() << " runs:";
-  for (const auto& [v, n] : verdicts) h << " <span>" << n << " " << esc(v) << "</span>";
-  h << "</p>\n<p class=\"figures\">versions: " << esc(results.value("versions", json::object()).dump())
-    << " &middot; selection: " << esc(results.value("selection", json::object()).dump()) << "</p>\n";
+  for (const auto& [v, n] : verdicts) h << " <span>" << n << " " << html_escape(v) << "</span>";
+  h << "</p>\n<p class=\"figures\">versions: " << html_escape(results.value("versions", json::object()).dump())
+    << " &middot; selection: " << html_escape(results.value("selection", json::object()).dump()) << "</p>\n";
   if (!comparison.is_null() && comparison.contains("previous")) {
-    h << "<p>Since the previous report (" << esc(str(comparison, "previous")) << "): newly failing: ";
-    for (const json& id : comparison["newly_failing"]) h << "<a href=\"cases/" << esc(id) << ".html\">" << esc(id) << "</a> ";
+    h << "<p>Since the previous report (" << html_escape(str(comparison, "previous")) << "): newly failing: ";
+    for (const json& id : comparison["newly_failing"]) h << "<a href=\"cases/" << html_escape(id) << ".html\">" << html_escape(id) << "</a> ";
     if (comparison["newly_failing"].empty()) h << "none";
     h << "; newly fixed: ";
-    for (const json& id : comparison["newly_fixed"]) h << "<a href=\"cases/" << esc(id) << ".html\">" << esc(id) << "</a> ";
+    for (const json& id : comparison["newly_fixed"]) h << "<a href=\"cases/" << html_escape(id) << ".html\">" << html_escape(id) << "</a> ";
     if (comparison["newly_fixed"].empty()) h << "none";
     h << ".</p>\n";
   }
   if (results.contains("fuzz"))
-    h << "<h2>Fuzzing</h2><p>" << esc(str(results["fuzz"], "outcome")) << "</p><pre>"
-      << esc(str(results["fuzz"], "summary")) << "</pre>\n";
+    h << "<h2>Fuzzing</h2><p>" << html_escape(str(results["fuzz"], "outcome")) << "</p><pre>"
+      << html_escape(str(results["fuzz"], "summary")) << "</pre>\n";
   h << "<table id=\"grid\"><tr><th>case</th><th>params</th><th>verdict</th><th>mesh</th>";
-  for (const std::string& col : cols) h << "<th>" << esc(col) << "</th>";
+  for (const std::string& col : cols) h << "<th>" << html_escape(col) << "</th>";
   h << "<th>points</th><th>tets</th><th>mesh s</th><th>min dih</th><th>med dih</th><th>&lt;5&deg;</th><th>&lt;10&deg;</th>"
        "<th>max RE</th><th>min tri</th></tr>\n";
   for (const json& c : cases) {
     const std::string id = str(c, "id");
     const std::string mesh_outcome = c.contains("mesh") ? str(c["mesh"], "outcome") : "n/a";
-    h << "<tr><td><a href=\"cases/" << esc(id) << ".html\">" << esc(str(c, "case")) << "</a></td><td>"
-      << esc(c.contains("params") ? str(c["params"], "name") : "") << "</td><td class=\"" << css_class(str(c, "verdict"))
-      << "\">" << esc(str(c, "verdict")) << "</td><td class=\"" << css_class(mesh_outcome) << "\">" << esc(mesh_outcome)
+    h << "<tr><td><a href=\"cases/" << html_escape(id) << ".html\">" << html_escape(str(c, "case")) << "</a></td><td>"
+      << html_escape(c.contains("params") ? str(c["params"], "name") : "") << "</td><td class=\"" << css_class(str(c, "verdict"))
+      << "\">" << html_escape(str(c, "verdict")) << "</td><td class=\"" << css_class(mesh_outcome) << "\">" << html_escape(mesh_outcome)
       << "</td>";
     for (const std::string& col : cols) {
       const std::string status =
           c.contains("checks") && c["checks"].contains(col) ? str(c["checks"][col], "status") : "not run";
-      h << "<td class=\"" << css_class(status) << "\">" << esc(status) << "</td>";
+      h << "<td class=\"" << css_class(status) << "\">" << html_escape(status) << "</td>";
     }
     const json counts = c.value("counts", json::object());
     h << "<td>" << counts.value("points", 0L) << "</td><td>" << counts.value("tetrahedra", 0L) << "</td><td>"

@@ -1,4 +1,5 @@
 #include "reports/svg_plot.h"
+#include "reports/html_escape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,16 +11,6 @@ namespace {
 constexpr int kWidth = 380, kHeight = 220, kLeft = 50, kRight = 12, kTop = 26, kBottom = 40;
 const char* const kColors[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -31,17 +22,17 @@ std::string fmt(double v) {
 void frame(std::ostringstream& s, const std::string& title, const std::string& x_label, const std::string& y_label) {
   s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
     << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
-    << "<text x=\"" << kWidth / 2 << "\" y=\"16\" text-anchor=\"middle\" font-weight=\"bold\">" << escape(title)
+    << "<text x=\"" << kWidth / 2 << "\" y=\"16\" text-anchor=\"middle\" font-weight=\"bold\">" << html_escape(title)
     << "</text>\n"
     << "<line x1=\"" << kLeft << "\" y1=\"" << kHeight - kBottom << "\" x2=\"" << kWidth - kRight << "\" y2=\""
     << kHeight - kBottom << "\" stroke=\"black\"/>\n"
     << "<line x1=\"" << kLeft << "\" y1=\"" << kTop << "\" x2=\"" << kLeft << "\" y2=\"" << kHeight - kBottom
     << "\" stroke=\"black\"/>\n"
     << "<text x=\"" << (kLeft + kWidth - kRight) / 2 << "\" y=\"" << kHeight - 6 << "\" text-anchor=\"middle\">"
-    << escape(x_label) << "</text>\n";
+    << html_escape(x_label) << "</text>\n";
   if (!y_label.empty())
     s << "<text x=\"12\" y=\"" << (kTop + kHeight - kBottom) / 2 << "\" text-anchor=\"middle\" transform=\"rotate(-90 12 "
-      << (kTop + kHeight - kBottom) / 2 << ")\">" << escape(y_label) << "</text>\n";
+      << (kTop + kHeight - kBottom) / 2 << ")\">" << html_escape(y_label) << "</text>\n";
 }
 
 }  // namespace
@@ -103,12 +94,12 @@ std::string svg_lines(const std::string& title, const std::string& x_label, cons
       if (!usable(ser.x[i], ser.y[i])) continue;
       path << (path.tellp() == 0 ? "M" : " L") << fmt(px(ser.x[i])) << " " << fmt(py(ser.y[i]));
       s << "<circle cx=\"" << fmt(px(ser.x[i])) << "\" cy=\"" << fmt(py(ser.y[i])) << "\" r=\"" << (log_x ? 3 : 1.5)
-        << "\" fill=\"" << color << "\"><title>" << escape(ser.name) << ": " << fmt(ser.x[i]) << ", " << fmt(ser.y[i])
+        << "\" fill=\"" << color << "\"><title>" << html_escape(ser.name) << ": " << fmt(ser.x[i]) << ", " << fmt(ser.y[i])
         << "</title></circle>\n";
     }
     s << "<path d=\"" << path.str() << "\" fill=\"none\" stroke=\"" << color << "\"/>\n"
       << "<text x=\"" << kLeft + 8 << "\" y=\"" << kTop + 12 + 13 * k << "\" fill=\"" << color << "\">"
-      << escape(ser.name) << "</text>\n";
+      << html_escape(ser.name) << "</text>\n";
   }
   s << "<text x=\"" << kLeft << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">" << fmt(shown_x(x0))
     << "</text>\n<text x=\"" << kWidth - kRight << "\" y=\"" << kHeight - kBottom + 14 << "\" text-anchor=\"middle\">"
