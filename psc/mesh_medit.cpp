@@ -12,14 +12,6 @@
 namespace delpsc {
 namespace {
 
-// Numbers in one record of a section (at least 1 for any other section).
-int min_fields(const std::string& section) {
-  if (section == "Vertices" || section == "Triangles") return 4;
-  if (section == "Tetrahedra") return 5;
-  if (section == "Edges") return 3;
-  return 1;
-}
-
 // The first line a delpsc-written file carries: its labels are ours.
 constexpr const char* kSignature = "# delpsc stratified mesh";
 
@@ -74,17 +66,24 @@ class Tokens {
   int line_ = 0;
 };
 
-// Standard Medit sections delpsc reads past (MMG and Gmsh write them): the
-// numbers in one record. Their records are parsed, so a malformed one is
-// refused, and then dropped.
-int skipped_section_fields(const std::string& key) {
+// Numbers in one record of each standard section delpsc knows: those it
+// reads, and those it reads past (MMG and Gmsh write them), whose records
+// are parsed, so a malformed one is refused, and then dropped.
+const std::map<std::string, int>& section_fields() {
   static const std::map<std::string, int> fields = {
-      {"Ridges", 1},           {"RequiredVertices", 1},       {"RequiredEdges", 1},
-      {"RequiredTriangles", 1}, {"RequiredTetrahedra", 1},    {"Normals", 3},
-      {"Tangents", 3},         {"NormalAtVertices", 2},       {"NormalAtTriangleVertices", 3},
-      {"TangentAtVertices", 2}, {"TangentAtEdges", 3}};
-  const auto it = fields.find(key);
-  return it == fields.end() ? -1 : it->second;
+      {"Vertices", 4},          {"Corners", 1},               {"Edges", 3},
+      {"Triangles", 4},         {"Tetrahedra", 5},            {"Ridges", 1},
+      {"RequiredVertices", 1},  {"RequiredEdges", 1},         {"RequiredTriangles", 1},
+      {"RequiredTetrahedra", 1}, {"Normals", 3},              {"Tangents", 3},
+      {"NormalAtVertices", 2},  {"NormalAtTriangleVertices", 3}, {"TangentAtVertices", 2},
+      {"TangentAtEdges", 3}};
+  return fields;
+}
+
+// Numbers in one record of a section (1 for a section delpsc does not know).
+int min_fields(const std::string& section) {
+  const auto it = section_fields().find(section);
+  return it == section_fields().end() ? 1 : it->second;
 }
 
 // Cells delpsc cannot judge: a mesh with them is not simplicial.
@@ -214,7 +213,8 @@ StratifiedMesh read_medit(const std::string& path) {
     } else if (is_non_simplicial_section(key)) {
       tok.fail("section " + key + ": delpsc judges simplicial meshes only (vertices, edges, triangles, tetrahedra)",
                "medit-non-simplicial");
-    } else if (const int fields = skipped_section_fields(key); fields > 0) {
+    } else if (section_fields().count(key)) {
+      const int fields = min_fields(key);
       const int line = tok.line();
       const size_t n = count_of(key);
       for (size_t i = 0; i < n; ++i)
