@@ -25,6 +25,7 @@ add_library(delpsc_verify
   tbp/faces_cells.cpp
   tbp/compare.cpp
   power_predicates.cpp
+  voronoi_edge_cover.cpp
   mesh_predicates.cpp
   on_element.cpp
   check_quality.cpp

@@ -76,6 +76,7 @@ struct InputGeometry::Impl {
   TriangleTree all;
   std::vector<int> all_patch;  // patch of each triangle of `all`
   std::vector<int> all_index;  // its index within the patch
+  std::vector<int> all_global;  // its index among all patches' triangles (degenerate ones counted)
   std::vector<std::vector<double>> curve_arc;  // cumulative length at each curve vertex (closed: one more)
   // Every curve segment (of positive length), with its curve and index, in
   // curve order: nearest_curve's candidates.
@@ -204,15 +205,18 @@ InputGeometry::InputGeometry(const Psc& psc) : impl_(std::make_unique<Impl>()) {
   impl_->psc = &psc;
   box_ = bounding_box(psc.vertices);
   diagonal_ = box_.diagonal();
+  int global = 0;
   for (size_t pi = 0; pi < psc.patches.size(); ++pi) {
     auto tree = std::make_unique<TriangleTree>();
     for (const auto& tr : psc.patches[pi].triangles) {
+      ++global;
       const T3 t(cg(psc.vertices[tr[0]]), cg(psc.vertices[tr[1]]), cg(psc.vertices[tr[2]]));
       if (t.is_degenerate()) continue;  // AABB queries need proper triangles
       tree->tris.push_back(t);
       impl_->all.tris.push_back(t);
       impl_->all_patch.push_back(static_cast<int>(pi));
       impl_->all_index.push_back(static_cast<int>(&tr - psc.patches[pi].triangles.data()));
+      impl_->all_global.push_back(global - 1);
     }
     tree->build();
     impl_->patch_trees.push_back(std::move(tree));
@@ -314,6 +318,14 @@ std::vector<TriangleHit> InputGeometry::segment_triangle_hits(const Point3& a, c
   const P3 pa = cg(a), pb = cg(b);
   if (pa == pb) return {};
   return impl_->triangle_hits(K::Segment_3(pa, pb), pa, std::sqrt(CGAL::squared_distance(pa, pb)));
+}
+
+void InputGeometry::triangles_meeting_box(const Box3& b, std::vector<int>& out) const {
+  if (impl_->all.tris.empty()) return;
+  const K::Iso_cuboid_3 box(cg(b.min), cg(b.max));
+  std::vector<Tris::const_iterator> ids;
+  impl_->all.tree.all_intersected_primitives(box, std::back_inserter(ids));
+  for (const auto& id : ids) out.push_back(impl_->all_global[id - impl_->all.tris.begin()]);
 }
 
 }  // namespace delpsc

@@ -71,6 +71,9 @@ class InputGeometry {
   // query as given), sorted by t then (patch, triangle); degenerate input
   // triangles are never reported.
   std::vector<TriangleHit> segment_triangle_hits(const Point3& a, const Point3& b) const;
+  // Appends every proper input triangle meeting the closed box (exact) as
+  // its global index: the triangles of patch 0, then of patch 1, ...
+  void triangles_meeting_box(const Box3& b, std::vector<int>& out) const;
 
  private:
   struct Impl;

@@ -221,43 +221,48 @@ void power_center_fraction(const PowerSite& p, const PowerSite& q, const PowerSi
   for (int k = 0; k < 3; ++k) Y[k] = h[0] * c12[k] + h[1] * c20[k] + h[2] * c01[k];
 }
 
-// p + Y / d rounded: from intervals when they are narrow (relative 1e-13 of
-// the largest coordinate involved), else from exact Y and d.
-std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
-                                   const std::array<double, 3>& m) {
+// An enclosure of p + Y / d: from intervals when they are narrow (relative
+// 1e-13 of the largest coordinate involved), else from exact Y and d (a few
+// ulps wide).
+PointBounds power_center_bounds(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
+                                const std::array<double, 3>& m) {
   const double pc[3] = {p.x, p.y, p.z};
+  PointBounds b;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     std::array<I, 3> Y;
     I d;
     power_center_fraction<I>(p, q, r, s, m, Y, d);
     if (d.inf() > 0 || d.sup() < 0) {
-      std::array<double, 3> x;
       double magnitude = 0, width = 0;
       for (int k = 0; k < 3; ++k) {
         const I y = I(pc[k]) + Y[k] / d;
-        x[k] = 0.5 * (y.inf() + y.sup());
+        b.lo[k] = y.inf(), b.hi[k] = y.sup();
         width = std::max(width, y.sup() - y.inf());
-        magnitude = std::max(magnitude, std::abs(x[k]));
+        magnitude = std::max(magnitude, std::abs(0.5 * (y.inf() + y.sup())));
       }
       for (const PowerSite* u : {&p, &q, &r, s})
         if (u) magnitude = std::max({magnitude, std::abs(u->x), std::abs(u->y), std::abs(u->z)});
       if (!s) magnitude = std::max({magnitude, std::abs(m[0]), std::abs(m[1]), std::abs(m[2])});
-      if (width <= 1e-13 * magnitude) return x;
+      if (width <= 1e-13 * magnitude) return b;
     }
   }
-  // Exact Y and d, then p + Y / d from their tight enclosures: a few ulps wide.
   std::array<Q, 3> Y;
   Q d;
   power_center_fraction<Q>(p, q, r, s, m, Y, d);
   CGAL::Protect_FPU_rounding<true> guard;
   const I di(CGAL::to_interval(d));
-  std::array<double, 3> x;
   for (int k = 0; k < 3; ++k) {
     const I y = I(pc[k]) + I(CGAL::to_interval(Y[k])) / di;
-    x[k] = 0.5 * (y.inf() + y.sup());
+    b.lo[k] = y.inf(), b.hi[k] = y.sup();
   }
-  return x;
+  return b;
+}
+
+std::array<double, 3> power_center(const PowerSite& p, const PowerSite& q, const PowerSite& r, const PowerSite* s,
+                                   const std::array<double, 3>& m) {
+  const PointBounds b = power_center_bounds(p, q, r, s, m);
+  return {0.5 * (b.lo[0] + b.hi[0]), 0.5 * (b.lo[1] + b.hi[1]), 0.5 * (b.lo[2] + b.hi[2])};
 }
 
 // Component k of (b - a) x (c - a).
@@ -354,6 +359,11 @@ std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, 
 std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
                                          const std::array<double, 3>& m) {
   return power_center(p, q, r, nullptr, m);
+}
+
+PointBounds voronoi_line_point_bounds(const PowerSite& p, const PowerSite& q, const PowerSite& r,
+                                      const std::array<double, 3>& m) {
+  return power_center_bounds(p, q, r, nullptr, m);
 }
 
 bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c) {

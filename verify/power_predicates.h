@@ -84,6 +84,12 @@ std::array<double, 3> power_orthocenter(const PowerSite& p, const PowerSite& q, 
 // Rounded like power_orthocenter. Precondition: the centres are not collinear.
 std::array<double, 3> voronoi_line_point(const PowerSite& p, const PowerSite& q, const PowerSite& r,
                                          const std::array<double, 3>& m);
+// A box certain to hold that exact point (lo <= x <= hi per coordinate).
+struct PointBounds {
+  std::array<double, 3> lo{}, hi{};
+};
+PointBounds voronoi_line_point_bounds(const PowerSite& p, const PowerSite& q, const PowerSite& r,
+                                      const std::array<double, 3>& m);
 
 // True when a, b, c are collinear (or coincide), exactly.
 bool points_collinear(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c);

@@ -5,65 +5,31 @@
 #include <limits>
 
 #include "verify/tbp/tbp.h"
+#include "verify/voronoi_edge_cover.h"
 
 namespace delpsc::tbp {
 namespace {
 
-// The line of equal power to an edge's three sites: {C + t dir}, C its point
-// nearest the domain's centre, dir the unit normal of the sites' plane
-// oriented away from the apex of c0 (so t grows from c0 to c1).
-struct EdgeLine {
-  Point3 C, dir;
-  double along(const Point3& x) const {
-    return (x[0] - C[0]) * dir[0] + (x[1] - C[1]) * dir[1] + (x[2] - C[2]) * dir[2];
-  }
-  Point3 at(double t) const { return {C[0] + t * dir[0], C[1] + t * dir[1], C[2] + t * dir[2]}; }
-};
-
-EdgeLine edge_line(const PowerDiagram& d, const VoronoiEdge& e, const Point3& domain_mid) {
+// The triangles that may meet the edge: those meeting the boxes that cover
+// it for certain (voronoi_edge_cover.h), so the exact tests below find every
+// crossing. Pieces of 1/64 of the diagonal keep the boxes of long edges (the
+// rays, and near-flat cells with orthocenters far away) from sweeping up the
+// domain.
+std::vector<int> proposed_triangles(const VerifyContext& ctx, const PowerDiagram& d, const VoronoiEdge& e) {
   const PowerSite &p = d.sites[e.key[0]], &q = d.sites[e.key[1]], &r = d.sites[e.key[2]], &s0 = d.sites[e.apex0];
-  EdgeLine l;
-  l.C = voronoi_line_point(p, q, r, domain_mid);
-  const double u[3] = {q.x - p.x, q.y - p.y, q.z - p.z}, v[3] = {r.x - p.x, r.y - p.y, r.z - p.z};
-  double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-  if (n[0] * (s0.x - p.x) + n[1] * (s0.y - p.y) + n[2] * (s0.z - p.z) > 0)
-    for (double& c : n) c = -c;
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  l.dir = {n[0] / len, n[1] / len, n[2] / len};
-  return l;
-}
-
-// The triangles the rounded edge proposes: the line's piece between the two
-// orthocenters, within a diagonal of the centre (near-flat cells have their
-// orthocenters astronomically far away, where a rounded segment or ray
-// misses the domain), widened a little because rounding may move the ends
-// of a very short edge past each other. The exact test only confirms.
-std::vector<int> proposed_triangles(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in,
-                                    const VoronoiEdge& e, const EdgeLine& l) {
-  const double reach = ctx.geometry.diagonal(), slack = 1e-9 * reach;
-  double t0 = l.along(d.ortho[e.c0]);
-  double t1 = e.apex1 < 0 ? std::numeric_limits<double>::infinity() : l.along(d.ortho[e.c1]);
-  if (t0 > t1) std::swap(t0, t1);  // a segment only: a ray's t1 is infinite
-  t0 = std::max(t0 - slack, -reach);
-  t1 = std::min(t1 + slack, reach);
+  const PowerSite* s1 = e.apex1 < 0 ? nullptr : &d.sites[e.apex1];
   std::vector<int> cand;
-  if (t0 <= t1)
-    for (const auto& h : ctx.geometry.segment_triangle_hits(l.at(t0), l.at(t1)))
-      cand.push_back(in.tri_offset[h.patch] + h.triangle);
+  for (const Box3& b : voronoi_edge_cover(p, q, r, s0, s1, ctx.geometry.box(), ctx.geometry.diagonal() / 64))
+    ctx.geometry.triangles_meeting_box(b, cand);
   std::sort(cand.begin(), cand.end());
   cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
   return cand;
 }
 
-// The exact crossings of one Voronoi edge: the proposed triangles and, where
-// one is not confirmed as a hit inside it or was decided by the perturbation
-// (rounding may have moved the crossing to a neighbour, and at a degenerate
-// position the moved crossing may lie in one), every triangle sharing a
-// vertex with it. Sorted along the edge by the exact (perturbed) order.
+// The exact crossings of one Voronoi edge, sorted along it from c0 by the
+// exact (perturbed) order.
 std::vector<int> edge_hits(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, const VoronoiEdge& e,
-                           const Point3& domain_mid, Crossings& x) {
-  const EdgeLine l = edge_line(d, e, domain_mid);
-  const std::vector<int> cand = proposed_triangles(ctx, d, in, e, l);
+                           Crossings& x) {
   const PowerSite &p = d.sites[e.key[0]], &q = d.sites[e.key[1]], &r = d.sites[e.key[2]], &s0 = d.sites[e.apex0];
   const PowerSite* s1 = e.apex1 < 0 ? nullptr : &d.sites[e.apex1];
   const auto& V = ctx.psc.vertices;
@@ -71,27 +37,13 @@ std::vector<int> edge_hits(const VerifyContext& ctx, const PowerDiagram& d, cons
     const auto& tv = in.tri_verts[t];
     return std::array<std::array<double, 3>, 3>{V[tv[0]], V[tv[1]], V[tv[2]]};
   };
-  std::vector<std::pair<int, EdgeTriangleCrossing>> tested;
-  auto test = [&](int t) {
-    const auto c = corners(t);
-    tested.push_back({t, voronoi_edge_meets_triangle(p, q, r, s0, s1, c[0], c[1], c[2])});
-    x.perturbed += tested.back().second.perturbed;
-    return tested.back().second;
-  };
-  std::vector<int> more;
-  for (int t : cand) {
-    const EdgeTriangleCrossing c = test(t);
-    if (c.kind != EdgeTriangleCrossing::Hit || c.perturbed)
-      for (int v : in.tri_verts[t]) more.insert(more.end(), in.vertex_tris[v].begin(), in.vertex_tris[v].end());
-  }
-  std::sort(more.begin(), more.end());
-  more.erase(std::unique(more.begin(), more.end()), more.end());
-  for (int t : more)
-    if (!std::binary_search(cand.begin(), cand.end(), t)) test(t);
   std::vector<int> out;
-  for (const auto& [t, c] : tested) {
-    if (c.kind == EdgeTriangleCrossing::Miss) continue;
-    if (c.kind == EdgeTriangleCrossing::Boundary) ++x.boundary_crossings;
+  for (int t : proposed_triangles(ctx, d, e)) {
+    const auto c = corners(t);
+    const EdgeTriangleCrossing hit = voronoi_edge_meets_triangle(p, q, r, s0, s1, c[0], c[1], c[2]);
+    x.perturbed += hit.perturbed;
+    if (hit.kind == EdgeTriangleCrossing::Miss) continue;
+    if (hit.kind == EdgeTriangleCrossing::Boundary) ++x.boundary_crossings;
     out.push_back(t);
   }
   PredicateStats stats;
@@ -107,12 +59,10 @@ std::vector<int> edge_hits(const VerifyContext& ctx, const PowerDiagram& d, cons
 
 Crossings cross_voronoi_edges(const VerifyContext& ctx, const PowerDiagram& d, const InputComplex& in, int cnode_base) {
   Crossings x;
-  const Box3 box = bounding_box(ctx.psc.vertices);
-  const Point3 mid{0.5 * (box.min[0] + box.max[0]), 0.5 * (box.min[1] + box.max[1]), 0.5 * (box.min[2] + box.max[2])};
   x.cnode_base = cnode_base;
   x.hit_off.reserve(d.edges.size() + 1);
   for (const VoronoiEdge& e : d.edges) {
-    const std::vector<int> hits = edge_hits(ctx, d, in, e, mid, x);
+    const std::vector<int> hits = edge_hits(ctx, d, in, e, x);
     x.hit_tri.insert(x.hit_tri.end(), hits.begin(), hits.end());
     x.hit_off.push_back(static_cast<int>(x.hit_tri.size()));
   }

@@ -3,7 +3,8 @@
 delpsc_add_gtest(test_verify_homology LABELS unit SOURCES test_homology.cpp LIBS delpsc_verify)
 delpsc_add_gtest(test_verify_checks LABELS unit SOURCES test_checks.cpp fixtures.cpp LIBS delpsc_verify)
 delpsc_add_gtest(test_verify_tbp LABELS unit SOURCES test_tbp.cpp test_tbp_complexes.cpp test_tbp_degenerate.cpp
-                 test_power_predicates.cpp fixtures.cpp LIBS delpsc_verify delpsc_oracle)
+                 test_power_predicates.cpp test_voronoi_edge_cover.cpp fixtures.cpp
+                 LIBS delpsc_verify delpsc_oracle CGAL::CGAL)
 delpsc_add_gtest(test_verify_foreign LABELS unit SOURCES test_foreign.cpp fixtures.cpp LIBS delpsc_verify delpsc_peers)
 add_dependencies(test_verify_foreign delpsc)
 delpsc_add_gtest(test_verify_oracle LABELS unit SOURCES test_oracle.cpp fixtures.cpp LIBS delpsc_verify delpsc_oracle)
