@@ -12,6 +12,9 @@ add_library(delpsc_psc
   import_surface.cpp
   mesh_io.cpp
   mesh_medit.cpp
+  msh_input.cpp
+  msh_read.cpp
+  msh_write.cpp
   mesh_vtu.cpp
   version.cpp
 )

@@ -11,10 +11,12 @@ namespace delpsc {
 // InputError when the file cannot be written.
 void write_medit(const StratifiedMesh& mesh, const std::string& path);
 void write_vtu(const StratifiedMesh& mesh, const std::string& path);
+void write_msh(const StratifiedMesh& mesh, const std::string& path);
 
 // Readers throw InputError naming the file and the bad record.
 StratifiedMesh read_medit(const std::string& path);
 StratifiedMesh read_vtu(const std::string& path);
+StratifiedMesh read_msh(const std::string& path);
 
 // Checks a mesh just read: indices in range, finite points, array sizes.
 // Throws InputError naming `source` and the offending cell.

@@ -17,19 +17,29 @@ MeshFormat mesh_format_from_path(const std::string& path) {
   };
   if (ends_with(".vtu")) return MeshFormat::Vtu;
   if (ends_with(".mesh")) return MeshFormat::Medit;
-  throw InputError("mesh-format", path, path + ": unknown mesh format; use .vtu (VTK XML, with weights) or .mesh (Medit)");
+  if (ends_with(".msh")) return MeshFormat::Msh;
+  throw InputError("mesh-format", path,
+                   path + ": unknown mesh format; use .vtu (VTK XML, with weights), .msh (Gmsh) or .mesh (Medit)");
 }
 
 void write_mesh(const StratifiedMesh& mesh, const std::string& path) {
   const MeshFormat format = mesh_format_from_path(path);
   write_file_atomically(path, [&](const std::string& temp) {
-    if (format == MeshFormat::Vtu) write_vtu(mesh, temp);
-    else write_medit(mesh, temp);
+    switch (format) {
+      case MeshFormat::Vtu: write_vtu(mesh, temp); break;
+      case MeshFormat::Msh: write_msh(mesh, temp); break;
+      case MeshFormat::Medit: write_medit(mesh, temp); break;
+    }
   });
 }
 
 StratifiedMesh read_mesh(const std::string& path) {
-  return mesh_format_from_path(path) == MeshFormat::Vtu ? read_vtu(path) : read_medit(path);
+  switch (mesh_format_from_path(path)) {
+    case MeshFormat::Vtu: return read_vtu(path);
+    case MeshFormat::Msh: return read_msh(path);
+    case MeshFormat::Medit: break;
+  }
+  return read_medit(path);
 }
 
 void check_mesh_consistency(const StratifiedMesh& mesh, const std::string& source) {
