@@ -1,5 +1,5 @@
 // `delpsc info FILE`: counts per stratum, bounding box, validation verdict,
-// for a PSC (.psc.json or a surface to import) or a mesh (.vtu, .mesh).
+// for a PSC (.psc.json or a surface to import) or a mesh (.vtu, .msh, .mesh).
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -104,7 +104,7 @@ int run_info(const InfoArgs& args) {
 void add_info_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* sub = app.add_subcommand("info", "Summarise a PSC (.psc.json, .off, .obj, .stl, .ply) or a mesh "
-                                             "(.vtu, .mesh): counts per stratum, bounding box, validation verdict");
+                                             "(.vtu, .msh, .mesh): counts per stratum, bounding box, validation verdict");
   sub->add_option("file", args->file, "the file to describe")->required();
   sub->add_flag("--json", args->json, "print the summary as JSON");
   sub->callback([&action, args] { action = [args] { return run_info(*args); }; });

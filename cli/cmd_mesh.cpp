@@ -1,4 +1,4 @@
-// `delpsc mesh IN [-o OUT(.vtu|.mesh)] [--lambda L | --lambda-rel R] [--rho RHO]
+// `delpsc mesh IN [-o OUT(.vtu|.msh|.mesh)] [--lambda L | --lambda-rel R] [--rho RHO]
 //  [--facet-angle DEG] [--surface-only] [--max-vertices N] [--time-limit S] [--report OUT.json] [--quiet]`
 #include <unistd.h>
 
@@ -139,7 +139,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
   sub->add_option("input", args->input, "the PSC (.psc.json) or a surface to import (.off, .obj, .stl, .ply)")
       ->required();
   sub->add_option("-o,--output", args->output,
-                  "output mesh (.vtu with weights, or Medit .mesh); default: the input's name with .vtu, next to it");
+                  "output mesh (.vtu or Gmsh .msh, with weights, or Medit .mesh); default: the input's name with .vtu, next to it");
   auto* lam = sub->add_option("--lambda", args->lambda, "size bound lambda, in the input's units")
                   ->check(CLI::PositiveNumber);
   sub->add_option("--lambda-rel", args->params.criteria.lambda_rel, "size bound as a fraction of the bounding-box diagonal")

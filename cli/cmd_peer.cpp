@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "peers/cgal_mesh3.h"
+#include "peers/gmsh.h"
 #include "peers/tetgen.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
@@ -36,6 +37,18 @@ TetgenOptions tetgen_options(const PeerArgs& args, double lambda) {
   return o;
 }
 
+// Gmsh's size is a target edge length. DelPSC's surface Delaunay balls of
+// radius up to lambda make edges up to sqrt(3) lambda; 1.5 lambda gives Gmsh
+// about DelPSC's vertex count (fandisk at lambda-rel 0.015: 4.7k and 4.3k).
+GmshOptions gmsh_options(const PeerArgs& args, double lambda) {
+  GmshOptions o;
+  o.size = 1.5 * lambda;
+  o.feature_angle_deg = args.angle;
+  o.hxt = args.tool == "gmsh-hxt";
+  o.time_limit_s = args.time_limit;
+  return o;
+}
+
 double size_bound(const PeerArgs& args, const std::vector<Point3>& points) {
   return args.lambda > 0 ? args.lambda : args.lambda_rel * bounding_box(points).diagonal();
 }
@@ -56,6 +69,7 @@ int run_peer(const PeerArgs& args) {
     const Psc psc = load_psc(args.input, import);
     lambda = size_bound(args, psc.vertices);
     if (args.tool == "tetgen") run = run_tetgen_on_psc(psc, tetgen_options(args, lambda));
+    else if (args.tool == "gmsh" || args.tool == "gmsh-hxt") run = run_gmsh_on_psc(psc, gmsh_options(args, lambda));
     else if (args.tool == "cgal") run = run_cgal_mesh3(psc, CgalMesh3Options::matched(lambda, args.rho, args.angle));
     else if (args.tool == "cgal-opt") run = run_cgal_mesh3(psc, CgalMesh3Options::optimised(lambda, args.rho, args.angle));
     else run = run_cgal_mesh3(psc, CgalMesh3Options::sized(lambda, args.rho, args.angle));
@@ -84,16 +98,18 @@ int run_peer(const PeerArgs& args) {
 
 void add_peer_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<PeerArgs>();
-  CLI::App* sub = app.add_subcommand("peer", "Mesh a PSC with another mesher (TetGen or CGAL Mesh_3) for comparison");
+  CLI::App* sub = app.add_subcommand("peer", "Mesh a PSC with another mesher (TetGen, CGAL Mesh_3 or Gmsh) for comparison");
   sub->add_option("tool", args->tool,
                   "tetgen; tetgen-surface (TetGen -pY keeping the triangles of a mesh); cgal (Mesh_3: facet size lambda, "
                   "edge size 0.7 lambda, facet angle 25, facet distance lambda/10, radius-edge rho, no cell size, as "
-                  "DelPSC); cgal-opt (cgal plus CGAL's perturb and exude); cgal-sized (cgal plus cell size lambda)")
+                  "DelPSC); cgal-opt (cgal plus CGAL's perturb and exude); cgal-sized (cgal plus cell size lambda); gmsh "
+                  "(Gmsh: the surface classified by --angle, remeshed at edge length 1.5 lambda, Delaunay 3D); gmsh-hxt "
+                  "(the same with HXT)")
       ->required()
-      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface"}));
+      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface", "gmsh", "gmsh-hxt"}));
   sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface")
       ->required();
-  sub->add_option("-o,--output", args->output, "output mesh (.vtu or .mesh)")->required();
+  sub->add_option("-o,--output", args->output, "output mesh (.vtu, .msh or .mesh)")->required();
   auto* l = sub->add_option("--lambda", args->lambda, "size bound (absolute units)")->check(CLI::PositiveNumber);
   sub->add_option("--lambda-rel", args->lambda_rel, "size bound as a fraction of the bounding-box diagonal")
       ->capture_default_str()
@@ -103,7 +119,7 @@ void add_peer_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(1.0001, 100.0));
   sub->add_option("--angle", args->angle, "feature angle (degrees)")->capture_default_str()->check(CLI::Range(0.0, 180.0));
-  sub->add_option("--time-limit", args->time_limit, "seconds before TetGen is killed")
+  sub->add_option("--time-limit", args->time_limit, "seconds before TetGen or Gmsh is killed")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--report", args->report, "write a JSON run report (tool, switches, seconds, peak memory, counts)");

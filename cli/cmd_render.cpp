@@ -32,7 +32,7 @@ void add_render_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Draw a mesh to PNG: surface coloured by patch with curves and "
                                                "corners, or (--cut) the tetrahedra behind a cut plane");
-  sub->add_option("mesh", args->mesh, "mesh (.vtu or .mesh)")->required();
+  sub->add_option("mesh", args->mesh, "mesh (.vtu, .msh or .mesh)")->required();
   sub->add_option("-o,--output", args->output, "output .png")->required();
   sub->add_flag("--cut", args->cut, "cut through the tetrahedra instead of the surface");
   sub->add_option("--size", args->options.width, "image width in pixels (height is 3/4 of it)")

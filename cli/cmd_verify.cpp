@@ -1,4 +1,4 @@
-// `delpsc verify IN.psc.json MESH(.vtu|.mesh) [--checks LIST] [--json OUT.json]`:
+// `delpsc verify IN.psc.json MESH(.vtu|.msh|.mesh) [--checks LIST] [--json OUT.json]`:
 // the independent checkers (verify/verify.h). A table on stdout, the full
 // report as JSON; exit 0 when every requested check passes, 1 when one fails, 4 when
 // none fails but one is undecided.
@@ -89,7 +89,7 @@ void add_verify_command(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand("verify", "Check a stratified mesh against its PSC: vertices, manifold, boundary, "
                                                "topology, tbp, quality (independent of the mesher)");
   sub->add_option("psc", args->psc, "the input PSC (.psc.json, or a surface to import)")->required();
-  sub->add_option("mesh", args->mesh, "the mesh (.vtu, .mesh; a foreign .mesh is assigned by geometry)")->required();
+  sub->add_option("mesh", args->mesh, "the mesh (.vtu, .msh, .mesh; a foreign .msh or .mesh is assigned by geometry)")->required();
   sub->add_option("--checks", args->checks, "comma-separated subset of vertices,manifold,boundary,topology,tbp,quality");
   sub->add_option("--json", args->json, "write the full report as JSON here");
   sub->add_option("--certificate", args->certificate,

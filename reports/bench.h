@@ -1,5 +1,5 @@
 // The comparative benchmark: DelPSC, TetGen (on the input surface and on
-// DelPSC's own surface) and CGAL Mesh_3 on the same inputs in the same run,
+// DelPSC's own surface), CGAL Mesh_3 and Gmsh on the same inputs in the same run,
 // each run as a child process and repeated for medians; every output
 // verified by the same checkers. Ratios are against DelPSC.
 #pragma once
@@ -12,7 +12,8 @@
 namespace delpsc {
 
 // The tools the bench runs: DelPSC and the peers of `delpsc peer`.
-inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized"};
+inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized",
+                                                 "gmsh", "gmsh-hxt"};
 std::string bench_tool_list();  // "delpsc, tetgen, ..."
 
 struct BenchOptions {
@@ -21,7 +22,7 @@ struct BenchOptions {
   std::vector<double> lambda_rel{0.05};  // several values make a size sweep
   double rho = 2.0;
   int repeats = 3;                       // medians over this many runs
-  std::vector<std::string> tools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt"};
+  std::vector<std::string> tools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt", "gmsh", "gmsh-hxt"};
   bool verify = true;                    // run the checkers on every output
   double time_limit_s = 600;             // per child
   std::string out_dir;                   // bench.json, bench.html, the meshes

@@ -68,10 +68,11 @@ json previous_results(const std::string& out_dir) {
 }
 
 json versions() {
-  std::string tetgen = "?";
-  const ChildResult r = run_child({"dpkg-query", "-W", "-f=${Version}", "tetgen"});
-  if (r.outcome == ChildResult::Outcome::Exited && r.exit_code == 0) tetgen = r.out;
-  return {{"delpsc", delpsc_version()}, {"cgal", CGAL_VERSION_STR}, {"tetgen", tetgen}};
+  auto package = [](const std::string& name) -> std::string {
+    const ChildResult r = run_child({"dpkg-query", "-W", "-f=${Version}", name});
+    return r.outcome == ChildResult::Outcome::Exited && r.exit_code == 0 ? r.out : "?";
+  };
+  return {{"delpsc", delpsc_version()}, {"cgal", CGAL_VERSION_STR}, {"tetgen", package("tetgen")}, {"gmsh", package("gmsh")}};
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {

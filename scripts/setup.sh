@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 #   libcgal-dev libgmp-dev libmpfr-dev libboost-dev  CGAL (triangulations, AABB trees, exact predicates)
 #   libcgal-demo        the data set of CAD models (fandisk, anchor, part, ...) the corpus uses
 #   tetgen              the comparison mesher, run as a child process (AGPL: never linked)
+#   gmsh                the comparison mesher Gmsh, run as a child process (GPL: never linked); its .msh files in tests
 #   libvtk9-dev         .vtu reading/writing and offscreen pictures
 #   librapidcheck-dev libgtest-dev  property-based and unit tests
 #   nlohmann-json3-dev  JSON files and reports
@@ -22,7 +23,7 @@ cd "$(dirname "$0")/.."
 #   cmake g++ make      the build
 #   slurmctld slurmd slurm-client munge  a single-node Slurm for the sharded report's test (ctest -L slurm)
 PACKAGES=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcgal-demo
-  tetgen libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
+  tetgen gmsh libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
   libphat-dev libgudhi-dev libeigen3-dev libtbb-dev libssl-dev xvfb xauth libgl1-mesa-dri chromium
   slurmctld slurmd slurm-client munge)
 

@@ -4,6 +4,7 @@
 
 #include "mesher/tet_quality.h"
 #include "peers/cgal_mesh3.h"
+#include "peers/gmsh.h"
 #include "peers/tetgen.h"
 #include "support/cube_fixture.h"
 
@@ -46,6 +47,44 @@ TEST(Tetgen, FailureIsReportedNotThrown) {
   TetgenOptions options;
   options.binary = "/nonexistent/tetgen";
   const PeerRun run = run_tetgen_on_psc(testing::unit_cube_psc(), options);
+  EXPECT_FALSE(run.ok);
+  EXPECT_NE(run.message.find("could not start"), std::string::npos) << run.message;
+}
+
+GmshOptions gmsh_size(double size, bool hxt) {
+  GmshOptions o;
+  o.size = size;
+  o.hxt = hxt;
+  return o;
+}
+
+TEST(Gmsh, MeshesTheCubeWithBothAlgorithms) {
+  for (const bool hxt : {false, true}) {
+    const PeerRun run = run_gmsh_on_psc(testing::unit_cube_psc(), gmsh_size(0.3, hxt));
+    ASSERT_TRUE(run.ok) << run.message;
+    EXPECT_EQ(run.tool, hxt ? "gmsh-hxt" : "gmsh");
+    EXPECT_NE(run.command.find(hxt ? "HXT" : "Delaunay"), std::string::npos) << run.command;
+    EXPECT_GT(run.mesh.tets.size(), 10u);
+    EXPECT_GT(run.mesh.triangles.size(), 12u);  // the cube's faces, refined
+    EXPECT_FALSE(run.mesh.has_weights);
+    EXPECT_FALSE(run.mesh.labels_trusted);
+    for (const Point3& p : run.mesh.points) EXPECT_TRUE(inside_unit_cube(p));
+  }
+}
+
+TEST(Gmsh, RefusesWhatOneSurfaceLoopCannotHold) {
+  Psc open = testing::unit_cube_psc();
+  open.volumes.clear();
+  for (Patch& p : open.patches) p.volumes = {-1, -1};
+  const PeerRun run = run_gmsh_on_psc(open, gmsh_size(0.3, false));
+  EXPECT_FALSE(run.ok);
+  EXPECT_NE(run.message.find("one volume"), std::string::npos) << run.message;
+}
+
+TEST(Gmsh, FailureIsReportedNotThrown) {
+  GmshOptions o = gmsh_size(0.3, false);
+  o.binary = "/nonexistent/gmsh";
+  const PeerRun run = run_gmsh_on_psc(testing::unit_cube_psc(), o);
   EXPECT_FALSE(run.ok);
   EXPECT_NE(run.message.find("could not start"), std::string::npos) << run.message;
 }
