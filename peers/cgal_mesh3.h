@@ -1,6 +1,9 @@
 // CGAL Mesh_3 as a peer: make_mesh_3 on a Polyhedral_mesh_domain_with_features_3
-// built from the PSC's triangles, features detected at the same angle. Runs
-// in-process; its output becomes a StratifiedMesh with CGAL's own labels.
+// built from the PSC's triangles, features detected at the same angle, when
+// the PSC is one closed volume; otherwise on a Polyhedral_complex_mesh_domain_3
+// (one surface per patch with its two incident volumes, the PSC's curves as
+// features). Runs in-process; its output becomes a StratifiedMesh with CGAL's
+// own labels.
 #pragma once
 
 #include "peers/peer_run.h"
@@ -39,8 +42,10 @@ struct CgalMesh3Options {
 // DelPSC's longest curve edge at size bound lambda, in units of lambda.
 inline constexpr double kDelpscCurveEdge = 0.7;
 
-// The PSC must bound exactly one volume with a closed surface (the domain
-// needs an inside); otherwise ok = false with the reason.
+// Every valid PSC: one closed volume through the polyhedral domain, any other
+// (several volumes, none, internal or open patches) through the complex
+// domain. ok = false with the reason when a patch is not an oriented
+// 2-manifold polygon mesh (CGAL's surfaces must be).
 PeerRun run_cgal_mesh3(const Psc& psc, const CgalMesh3Options& options);
 
 }  // namespace delpsc

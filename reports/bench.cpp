@@ -125,12 +125,16 @@ std::string dihedral_plots(const json& rows) {
   return html.str();
 }
 
-// How the peers' sizes follow lambda (also in reports/README.md).
+// How the peers' sizes follow lambda (also in README, `delpsc peer`).
 const char* const kCriteriaNote =
     "criteria: delpsc = DelPSC(D, lambda, rho0); cgal = Mesh_3 with facet_size lambda, edge_size 0.7 lambda\n"
     "  (DelPSC's curve spacing), facet_angle 25, facet_distance lambda/10, cell_radius_edge rho0 and no cell size,\n"
     "  as DelPSC has none; cgal-opt = cgal + CGAL's perturb_mesh_3 and exude_mesh_3 (no time limit, no bound),\n"
-    "  its time included; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes)\n"
+    "  its time included; cgal-sized = cgal + cell_size lambda (many cheap interior vertices DelPSC never makes);\n"
+    "  cgal on one closed volume: Polyhedral_mesh_domain_with_features_3 (features at the angle), on any other PSC:\n"
+    "  Polyhedral_complex_mesh_domain_3 (a surface per patch with its two volumes, the PSC's curves as features);\n"
+    "  gmsh, gmsh-hxt = Gmsh on the input triangles as STL, ClassifySurfaces at the angle, MeshSizeMax 1.5 lambda,\n"
+    "  Algorithm3D Delaunay (1) or HXT (10), one thread, one volume only\n"
     "memory: KB/v = peak of the process / vertices; net/v = (peak - peak before meshing) / vertices, without the\n"
     "  executable, its libraries and the input that every tool's process holds alike\n";
 

@@ -6,6 +6,8 @@
 #include "peers/cgal_mesh3.h"
 #include "peers/gmsh.h"
 #include "peers/tetgen.h"
+#include "generators/generators.h"
+#include "verify/verify.h"
 #include "support/cube_fixture.h"
 
 namespace delpsc {
@@ -150,13 +152,35 @@ TEST(CgalMesh3, OptimisedRunsPerturbAndExude) {
   EXPECT_GE(min_dihedral(b.mesh), min_dihedral(a.mesh) - 1e-9);
 }
 
-TEST(CgalMesh3, RefusesAnOpenSurface) {
+// No volume: the complex domain meshes the surfaces alone.
+TEST(CgalMesh3, MeshesAnOpenSurfaceThroughTheComplexDomain) {
   Psc open = testing::unit_cube_psc();
   open.volumes.clear();
   for (Patch& p : open.patches) p.volumes = {-1, -1};
-  const PeerRun run = run_cgal_mesh3(open, {});
-  EXPECT_FALSE(run.ok);
-  EXPECT_NE(run.message.find("one closed volume"), std::string::npos);
+  const PeerRun run = run_cgal_mesh3(open, CgalMesh3Options::matched(0.3, 2.0));
+  ASSERT_TRUE(run.ok) << run.message;
+  EXPECT_NE(run.command.find("polyhedral_complex"), std::string::npos) << run.command;
+  EXPECT_TRUE(run.mesh.tets.empty());
+  EXPECT_GT(run.mesh.triangles.size(), 12u);
+  EXPECT_GT(run.mesh.edges.size(), 12u);
+}
+
+// Three volumes on one edge and a fin inside a volume (non-manifold): each
+// volume is meshed where it is (the sides CGAL is given are the right ones),
+// as the independent checks see it.
+TEST(CgalMesh3, MeshesNonManifoldComplexesWithTheirVolumes) {
+  for (const auto& [family, overrides] : {std::pair<std::string, ParamValues>{"multi-volume", {{"volumes", 3}}},
+                                         std::pair<std::string, ParamValues>{"fin", {}}}) {
+    const Psc psc = generate_psc(family, 1, overrides);
+    const PeerRun run = run_cgal_mesh3(psc, CgalMesh3Options::matched(0.03 * bounding_box(psc.vertices).diagonal(), 2.0));
+    ASSERT_TRUE(run.ok) << family << ": " << run.message;
+    VerifyOptions options;
+    options.checks = {"manifold", "boundary", "topology"};
+    const VerifyReport report = verify_mesh(psc, run.mesh, options);
+    for (const CheckResult& c : report.checks)
+      EXPECT_EQ(c.status, CheckStatus::Pass) << family << " " << c.name << ": "
+                                             << (c.findings.empty() ? "" : c.findings[0].message);
+  }
 }
 
 }  // namespace
