@@ -349,6 +349,46 @@ void quality_table(std::ostringstream& t, const json& bench) {
   }
 }
 
+// What a row's checks say, in a few characters: "keeps" (every check passed
+// or was not applicable), the failing checks, "undecided", or why there is
+// no mesh.
+std::string verdict_cell(const json& r) {
+  if (r.value("status", "") != "ok") return "no mesh";
+  if (!r.contains("verify") || !r["verify"].is_object()) return "not verified";
+  std::string failing, undecided;
+  for (const auto& [check, status] : r["verify"].items()) {
+    if (status == "fail") failing += (failing.empty() ? "" : ",") + check;
+    if (status == "undecided") undecided += (undecided.empty() ? "" : ",") + check;
+  }
+  if (!failing.empty()) return "fails " + failing;
+  return undecided.empty() ? "keeps" : "undecided " + undecided;
+}
+
+// The headline: for each case and size, which tool keeps every promise the
+// checks judge (topology included) and which does not.
+void verdict_table(std::ostringstream& t, const json& bench) {
+  std::vector<std::string> tools;
+  std::vector<std::pair<std::string, double>> runs;
+  std::map<std::pair<std::pair<std::string, double>, std::string>, std::string> cell;
+  for (const json& r : bench["rows"]) {
+    const std::pair<std::string, double> run{r.value("case", ""), r.value("lambda_rel", 0.0)};
+    const std::string tool = r.value("tool", "");
+    if (std::find(tools.begin(), tools.end(), tool) == tools.end()) tools.push_back(tool);
+    if (std::find(runs.begin(), runs.end(), run) == runs.end()) runs.push_back(run);
+    cell[{run, tool}] = verdict_cell(r);
+  }
+  t << "who keeps the topology (every check of delpsc verify):\n" << std::left << std::setw(18) << "case"
+    << std::setw(8) << "lambda";
+  for (const std::string& tool : tools) t << std::setw(24) << tool;
+  t << "\n";
+  for (const auto& run : runs) {
+    t << std::setw(18) << run.first << std::setw(8) << number_text(run.second);
+    for (const std::string& tool : tools) t << std::setw(24) << cell[{run, tool}];
+    t << "\n";
+  }
+  t << std::right;
+}
+
 }  // namespace
 
 std::string bench_tool_list() {
@@ -359,6 +399,8 @@ std::string bench_tool_list() {
 
 std::string bench_table(const json& bench) {
   std::ostringstream t;
+  verdict_table(t, bench);
+  t << "\n";
   speed_table(t, bench);
   t << "\n";
   quality_table(t, bench);

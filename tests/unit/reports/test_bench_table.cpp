@@ -22,7 +22,8 @@ TEST(BenchTable, LambdaColumnKeepsItsDigits) {
   const std::string table = bench_table(bench);
   std::istringstream lines(table);
   std::string line;
-  std::getline(lines, line);  // header
+  while (std::getline(lines, line) && line.find("verts/s") == std::string::npos) {
+  }  // to the speed table's header
   int rows = 0;
   while (std::getline(lines, line) && line.rfind("fandisk", 0) == 0) {
     std::istringstream words(line);
@@ -50,6 +51,24 @@ TEST(BenchTable, QualityTableShowsEveryTool) {
   EXPECT_NE(table.find("4.61    46.2    0.01    1.23     3.5"), std::string::npos) << table;
   EXPECT_NE(table.find("3.97"), std::string::npos) << table;
   EXPECT_NE(table.find("cgal-opt = cgal + CGAL's perturb_mesh_3"), std::string::npos) << table;
+}
+
+// The headline comes first: per case and size, which tool keeps every check.
+TEST(BenchTable, VerdictTableComesFirst) {
+  nlohmann::json d = row("delpsc", 0.03), c = row("cgal", 0.03), g = row("gmsh", 0.03), u = row("cgal-opt", 0.03);
+  d["verify"] = {{"manifold", "pass"}, {"tbp", "pass"}, {"topology", "pass"}};
+  c["verify"] = {{"manifold", "pass"}, {"tbp", "n/a"}, {"topology", "fail"}, {"vertices", "fail"}};
+  u["verify"] = {{"manifold", "pass"}, {"topology", "undecided"}};
+  g["status"] = "exited 1";
+  const std::string table = bench_table({{"rows", {d, c, g, u}}});
+  EXPECT_EQ(table.rfind("who keeps the topology", 0), 0u) << table;
+  const std::string line = table.substr(table.find("\nfandisk") + 1, table.find('\n', table.find("\nfandisk") + 1) -
+                                                                          table.find("\nfandisk") - 1);
+  EXPECT_NE(line.find("keeps"), std::string::npos) << line;
+  EXPECT_NE(line.find("fails topology,vertices"), std::string::npos) << line;
+  EXPECT_NE(line.find("no mesh"), std::string::npos) << line;
+  EXPECT_NE(line.find("undecided topology"), std::string::npos) << line;
+  EXPECT_LT(line.find("keeps"), line.find("fails")) << "columns in the order the tools ran";
 }
 
 TEST(BenchTable, KnowsCgalOpt) {
