@@ -6,23 +6,12 @@
 
 #include "psc/errors.h"
 #include "psc/mesh_io.h"
+#include "small_mesh.h"
 
 namespace delpsc {
 namespace {
 
-// Two tetrahedra sharing a face, with its boundary as patch triangles, one
-// curve edge and a corner: every cell kind once.
-StratifiedMesh small_mesh() {
-  StratifiedMesh m;
-  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1.0 / 3.0}};
-  m.weights = {0.25, 0.125, 0, 0, 0};
-  m.point_dimension = {0, 1, 2, 2, 3};
-  m.corners = {{0, 0}};
-  m.edges = {{{0, 1}, 0}};
-  m.triangles = {{{0, 1, 3}, 2}, {{1, 2, 3}, 1}};
-  m.tets = {{{0, 1, 2, 3}, 0}, {{0, 2, 1, 4}, 0}};
-  return m;
-}
+using testing::small_mesh;
 
 std::string temp_path(const std::string& name) { return ::testing::TempDir() + "/" + name; }
 

@@ -11,6 +11,7 @@
 
 #include "psc/errors.h"
 #include "psc/mesh_io.h"
+#include "small_mesh.h"
 
 namespace delpsc {
 namespace {
@@ -22,17 +23,7 @@ void write_text(const std::string& path, const std::string& text) {
   out << text;
 }
 
-StratifiedMesh small_mesh() {
-  StratifiedMesh m;
-  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.3, 0.3, -1.0 / 3.0}};
-  m.weights = {0.25, 0.125, 0, 0, 0};
-  m.point_dimension = {0, 1, 2, 2, 3};
-  m.corners = {{0, 0}};
-  m.edges = {{{0, 1}, 0}};
-  m.triangles = {{{0, 1, 3}, 2}, {{1, 2, 3}, 1}};
-  m.tets = {{{0, 1, 2, 3}, 0}, {{0, 2, 1, 4}, 0}};
-  return m;
-}
+using testing::small_mesh;
 
 // Cells as sorted (label, corner coordinates) rows: the writer groups cells by
 // element, and Gmsh may number nodes otherwise. Coordinates to 1e-12: Gmsh's
