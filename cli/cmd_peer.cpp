@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "peers/cgal_mesh3.h"
 #include "peers/gmsh.h"
+#include "peers/rt3_ceiling.h"
 #include "peers/tetgen.h"
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
@@ -57,7 +58,12 @@ int run_peer(const PeerArgs& args) {
   mesh_format_from_path(args.output);  // fail on a bad extension before meshing
   PeerRun run;
   double lambda = 0;
-  if (args.tool == "tetgen-surface") {
+  if (args.tool == "rt3-ceiling") {
+    // Not a mesher: CGAL's regular triangulation inserting a mesh's own points.
+    const StratifiedMesh points = read_mesh(args.input);
+    lambda = size_bound(args, points.points);
+    run = run_rt3_ceiling(points);
+  } else if (args.tool == "tetgen-surface") {
     // Volume refinement on a given boundary (e.g. DelPSC's own surface).
     const StratifiedMesh surface = read_mesh(args.input);
     if (surface.triangles.empty()) throw InputError("peer-input", args.input, args.input + " has no triangles to keep");
@@ -104,10 +110,12 @@ void add_peer_command(CLI::App& app, Action& action) {
                   "edge size 0.7 lambda, facet angle 25, facet distance lambda/10, radius-edge rho, no cell size, as "
                   "DelPSC); cgal-opt (cgal plus CGAL's perturb and exude); cgal-sized (cgal plus cell size lambda); gmsh "
                   "(Gmsh: the surface classified by --angle, remeshed at edge length 1.5 lambda, Delaunay 3D); gmsh-hxt "
-                  "(the same with HXT)")
+                  "(the same with HXT); rt3-ceiling (not a mesher: CGAL's Regular_triangulation_3 inserting a mesh's "
+                  "weighted points in spatial order, the ceiling of an insertion rate)")
       ->required()
-      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface", "gmsh", "gmsh-hxt"}));
-  sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface")
+      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface", "gmsh", "gmsh-hxt",
+                                    "rt3-ceiling"}));
+  sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface and rt3-ceiling")
       ->required();
   sub->add_option("-o,--output", args->output, "output mesh (.vtu, .msh or .mesh)")->required();
   auto* l = sub->add_option("--lambda", args->lambda, "size bound (absolute units)")->check(CLI::PositiveNumber);

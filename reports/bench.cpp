@@ -185,7 +185,8 @@ json run_bench(const BenchOptions& options) {
       for (const std::string& tool : options.tools) {
         // TetGen on DelPSC's surface needs DelPSC's output of this size.
         const std::string delpsc_mesh = dir + "/delpsc-" + number_text(lambda_rel) + ".vtu";
-        const std::string tool_input = tool == "tetgen-surface" ? delpsc_mesh : input;
+        const bool on_delpsc_mesh = tool == "tetgen-surface" || tool == "rt3-ceiling";
+        const std::string tool_input = on_delpsc_mesh ? delpsc_mesh : input;
         const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
         const std::string report_path = output + ".report.json";
         std::vector<double> seconds, peaks, walls, starts;
@@ -231,7 +232,7 @@ json run_bench(const BenchOptions& options) {
         row["vertices"] = summary["points"];
         row["tetrahedra"] = summary["tetrahedra"];
         row["triangles"] = summary["triangles"];
-        if (options.verify) {
+        if (options.verify && tool != "rt3-ceiling") {  // the ceiling makes no mesh to judge
           const std::string verify_json = output + ".verify.json";
           ChildLimits limits;
           limits.seconds = options.time_limit_s;
@@ -327,6 +328,19 @@ void speed_table(std::ostringstream& t, const json& bench) {
   }
 }
 
+// DelPSC's insertion rate as a share of CGAL's regular triangulation
+// inserting the same points (rt3-ceiling's ratio is ceiling / DelPSC).
+void ceiling_lines(std::ostringstream& t, const json& bench) {
+  for (const json& r : bench["rows"]) {
+    if (r.value("tool", "") != "rt3-ceiling" || r.value("status", "") != "ok") continue;
+    const double ratio = r.value("ratio_vs_delpsc", json::object()).value("vertices_per_second", NAN);
+    if (!(ratio > 0)) continue;
+    t << "ceiling: " << r.value("case", "") << " " << number_text(r.value("lambda_rel", 0.0))
+      << ": DelPSC's vertices per second are " << std::setprecision(1) << 100 / ratio
+      << "% of CGAL's Regular_triangulation_3 inserting its points\n";
+  }
+}
+
 // Angles in degrees; <5 and <10: percent of tetrahedra whose smallest
 // dihedral angle is below 5 or 10 degrees.
 void quality_table(std::ostringstream& t, const json& bench) {
@@ -373,6 +387,7 @@ void verdict_table(std::ostringstream& t, const json& bench) {
   for (const json& r : bench["rows"]) {
     const std::pair<std::string, double> run{r.value("case", ""), r.value("lambda_rel", 0.0)};
     const std::string tool = r.value("tool", "");
+    if (tool == "rt3-ceiling") continue;  // not a mesher
     if (std::find(tools.begin(), tools.end(), tool) == tools.end()) tools.push_back(tool);
     if (std::find(runs.begin(), runs.end(), run) == runs.end()) runs.push_back(run);
     cell[{run, tool}] = verdict_cell(r);
@@ -402,6 +417,7 @@ std::string bench_table(const json& bench) {
   verdict_table(t, bench);
   t << "\n";
   speed_table(t, bench);
+  ceiling_lines(t, bench);
   t << "\n";
   quality_table(t, bench);
   if (bench.contains("verify_verdicts") && !bench["verify_verdicts"].empty()) {

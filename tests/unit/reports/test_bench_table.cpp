@@ -71,6 +71,17 @@ TEST(BenchTable, VerdictTableComesFirst) {
   EXPECT_LT(line.find("keeps"), line.find("fails")) << "columns in the order the tools ran";
 }
 
+// The ceiling: DelPSC's rate as a share of the regular triangulation's alone.
+TEST(BenchTable, CeilingLineGivesDelpscsShare) {
+  nlohmann::json d = row("delpsc", 0.03), c = row("rt3-ceiling", 0.03);
+  c["ratio_vs_delpsc"] = {{"vertices_per_second", 4.0}};
+  const std::string table = bench_table({{"rows", {d, c}}});
+  EXPECT_NE(table.find("ceiling: fandisk 0.03: DelPSC's vertices per second are 25.0% of CGAL's"), std::string::npos)
+      << table;
+  EXPECT_EQ(table.substr(0, table.find("\n\n")).find("rt3-ceiling"), std::string::npos)
+      << "not a mesher: no column in the verdict table\n" << table;
+}
+
 TEST(BenchTable, KnowsCgalOpt) {
   EXPECT_NE(std::find(kBenchTools.begin(), kBenchTools.end(), "cgal-opt"), kBenchTools.end());
   EXPECT_NE(bench_tool_list().find("cgal-opt"), std::string::npos);
