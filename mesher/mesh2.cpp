@@ -15,7 +15,9 @@ bool Mesher::refine_ball(int ball) {
   std::vector<VertexRecord> keep;
   for (const VertexRecord& k : records_)
     if (k.ball < 0 && k.dim >= 2) keep.push_back(k);
-  if (!protection_->shrink({ball})) {
+  // Mesh2Complex asks for it where a surface point would fall on the ball or
+  // the Disk Condition cannot be repaired at the ball's point.
+  if (!protection_->shrink({ball}, "the surface next to it needs a smaller ball (Disk Condition or a point on the ball)")) {
     budget_message_ = protection_->message();
     return false;
   }

@@ -37,7 +37,7 @@ struct Sampled {
 
 Protection::Protection(const Psc& psc, const Incidences& inc, const SizingOracle& oracle,
                        ProtectionOptions options)
-    : psc_(psc), inc_(inc), oracle_(oracle), opt_(options) {
+    : psc_(psc), inc_(inc), oracle_(oracle), opt_(options), diagonal_(bounding_box(psc.vertices).diagonal()) {
   for (const Curve& c : psc.curves) polylines_.emplace_back(psc, c);
   corner_cap_.assign(psc.corners.size(), opt_.cap);
   curve_cones_.resize(psc.curves.size());
@@ -331,12 +331,25 @@ std::vector<std::array<int, 2>> Protection::violations() const {
   return bad;
 }
 
-bool Protection::shrink_ball(const Ball& b) {
+// Why ball `a` must shrink for its pair with `b`: the two features and how
+// far apart the balls' centres are, absolutely and as a share of the diagonal.
+std::string Protection::violation_reason(const Ball& a, const Ball& b, bool adjacent) const {
+  const double d = distance(a.center, b.center);
+  char size[96];
+  std::snprintf(size, sizeof size, "centres %.3g apart, %.2g of the diagonal", d, d / std::max(diagonal_, 1e-300));
+  const std::string other = element_name(static_cast<Stratum>(b.dim), b.element);
+  if (adjacent) return "it and its neighbour along the curve, the ball on " + other + ", do not overlap as they must: " + size;
+  return "it meets the ball on " + other + ", which it must not: " + size;
+}
+
+bool Protection::shrink_ball(const Ball& b, const std::string& why) {
   const double r = 0.5 * b.radius;
   if (r < opt_.floor) {
-    message_ = "a protecting ball on " +
-               element_name(static_cast<Stratum>(b.dim), b.element) +
-               " would shrink below the floor radius " + std::to_string(opt_.floor);
+    char sizes[160];
+    std::snprintf(sizes, sizeof sizes, " of radius %.3g (%.2g of the diagonal) would shrink below the floor radius %.3g (%.2g)",
+                  b.radius, b.radius / std::max(diagonal_, 1e-300), opt_.floor, opt_.floor / std::max(diagonal_, 1e-300));
+    message_ = "a protecting ball on " + element_name(static_cast<Stratum>(b.dim), b.element) + sizes + ": " + why +
+               "; a feature this small is below the floor: scale the model up or merge the features";
     return false;
   }
   if (b.dim == 0) {
@@ -368,47 +381,47 @@ bool Protection::place_all() {
 bool Protection::build() {
   for (int round = 0; round < opt_.max_rounds; ++round) {
     place_all();
-    std::vector<Ball> to_shrink;
+    // Each ball to halve with why, for the message when it cannot be.
+    std::vector<std::pair<Ball, std::string>> to_shrink;
     for (size_t c = 0; c < psc_.curves.size(); ++c) {
       if (!curve_failed_[c]) continue;
-      // No room between the end balls: shrink them.
+      const std::string why = "no room for balls along " + element_name(Stratum::Curve, static_cast<int>(c)) +
+                              " between its end balls";
       if (psc_.curves[c].closed) {
-        to_shrink.push_back(Ball{{0, 0, 0}, 0.5 * opt_.cap, 1, static_cast<int>(c), 0});
-        for (const Cone& k : curve_cones_[c]) to_shrink.back().radius = std::min(to_shrink.back().radius, k.r);
+        to_shrink.push_back({Ball{{0, 0, 0}, 0.5 * opt_.cap, 1, static_cast<int>(c), 0}, why});
+        for (const Cone& k : curve_cones_[c]) to_shrink.back().first.radius = std::min(to_shrink.back().first.radius, k.r);
       } else {
-        for (int e : inc_.curve_corners[c]) to_shrink.push_back(balls_[e]);
+        for (int e : inc_.curve_corners[c]) to_shrink.push_back({balls_[e], why});
       }
     }
     for (const auto& v : violations()) {
-      if (std::getenv("DELPSC_DEBUG")) {
-        const Ball &a = balls_[v[0]], &b = balls_[v[1]];
+      const Ball &a = balls_[v[0]], &b = balls_[v[1]];
+      if (std::getenv("DELPSC_DEBUG"))
         std::fprintf(stderr, "violation %d:%d s=%g r=%g  -  %d:%d s=%g r=%g  d=%g adj=%d\n", a.dim, a.element, a.s,
                      a.radius, b.dim, b.element, b.s, b.radius, distance(a.center, b.center), adjacent(v[0], v[1]));
-      }
-      for (int i : v) to_shrink.push_back(balls_[i]);
+      to_shrink.push_back({a, violation_reason(a, b, adjacent(v[0], v[1]))});
+      to_shrink.push_back({b, violation_reason(b, a, adjacent(v[0], v[1]))});
     }
     if (to_shrink.empty()) return true;
     // One halving per ball per round, in a fixed order.
-    std::sort(to_shrink.begin(), to_shrink.end(), [](const Ball& a, const Ball& b) {
-      return std::tie(a.dim, a.element, a.s) < std::tie(b.dim, b.element, b.s);
-    });
+    auto key = [](const Ball& x) { return std::tie(x.dim, x.element, x.s); };
+    std::stable_sort(to_shrink.begin(), to_shrink.end(),
+                     [&](const auto& x, const auto& y) { return key(x.first) < key(y.first); });
     to_shrink.erase(std::unique(to_shrink.begin(), to_shrink.end(),
-                                [](const Ball& a, const Ball& b) {
-                                  return a.dim == b.dim && a.element == b.element && a.s == b.s;
-                                }),
+                                [&](const auto& x, const auto& y) { return key(x.first) == key(y.first); }),
                     to_shrink.end());
-    for (const Ball& b : to_shrink)
-      if (!shrink_ball(b)) return false;
+    for (const auto& [ball, why] : to_shrink)
+      if (!shrink_ball(ball, why)) return false;
   }
   message_ = "protection did not settle within " + std::to_string(opt_.max_rounds) + " rounds";
   return false;
 }
 
-bool Protection::shrink(const std::vector<int>& ball_ids) {
+bool Protection::shrink(const std::vector<int>& ball_ids, const std::string& why) {
   std::vector<Ball> bs;
   for (int i : ball_ids) bs.push_back(balls_[i]);
   for (const Ball& b : bs)
-    if (!shrink_ball(b)) return false;
+    if (!shrink_ball(b, why)) return false;
   return build();
 }
 

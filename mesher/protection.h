@@ -54,8 +54,9 @@ class Protection {
   // ball would have to shrink below the floor (message() says which).
   bool build();
   // Ball refinement: halves the given balls (indices into balls()),
-  // re-covers their curves and re-checks. False when the floor is reached.
-  bool shrink(const std::vector<int>& ball_ids);
+  // re-covers their curves and re-checks. False when the floor is reached;
+  // `why` says what asked for it in that message.
+  bool shrink(const std::vector<int>& ball_ids, const std::string& why);
 
   // Corners first (index = corner id), then each curve's balls in order
   // along it, then the patch seeds. Indices change after build()/shrink().
@@ -77,13 +78,15 @@ class Protection {
   double corner_radius(int k) const;
   bool cover_curve(int c, std::vector<Ball>& out) const;
   void assemble();
-  bool shrink_ball(const Ball& b);
+  bool shrink_ball(const Ball& b, const std::string& why);
+  std::string violation_reason(const Ball& a, const Ball& b, bool adjacent) const;  // for messages
   bool place_all();
 
   const Psc& psc_;
   const Incidences& inc_;
   const SizingOracle& oracle_;
   ProtectionOptions opt_;
+  double diagonal_;  // of the input's bounding box, for messages
   std::vector<Polyline> polylines_;
   std::vector<double> corner_cap_;
   std::vector<std::vector<Cone>> curve_cones_;

@@ -52,5 +52,21 @@ TEST(ApexSizing, ThinConeIsMeshedUpToItsApex) {
   EXPECT_EQ(testing::patch_euler(r.mesh, side), 1) << "the side patch is a disk";
 }
 
+// A feature finer than the ball floor: the run stops, and the message names
+// the element, the ball's size and why it had to shrink (issue 13, item 4).
+TEST(ProtectionFloor, MessageNamesTheFeatureAndItsSize) {
+  const Psc slab = generate_psc("thin-slab", 1, {{"thickness", 0.001}, {"rotate", 0}});
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.05;
+  p.protection.floor_rel = 0.01;  // ten times the slab's thickness
+  const MeshResult r = mesh_psc(slab, p);
+  ASSERT_EQ(r.status, MeshStatus::BudgetExhausted);
+  EXPECT_NE(r.message.find("would shrink below the floor radius"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("a protecting ball on curve:"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find(" of radius "), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("of the diagonal"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("needs a smaller ball"), std::string::npos) << "why: " << r.message;
+}
+
 }  // namespace
 }  // namespace delpsc::mesher
