@@ -75,6 +75,7 @@ int run_peer(const PeerArgs& args) {
     const Psc psc = load_psc(args.input, import);
     lambda = size_bound(args, psc.vertices);
     if (args.tool == "tetgen") run = run_tetgen_on_psc(psc, tetgen_options(args, lambda));
+    else if (args.tool == "tetgen-keep") run = run_tetgen_on_psc(psc, tetgen_options(args, lambda), true);
     else if (args.tool == "gmsh" || args.tool == "gmsh-hxt") run = run_gmsh_on_psc(psc, gmsh_options(args, lambda));
     else if (args.tool == "cgal") run = run_cgal_mesh3(psc, CgalMesh3Options::matched(lambda, args.rho, args.angle));
     else if (args.tool == "cgal-opt") run = run_cgal_mesh3(psc, CgalMesh3Options::optimised(lambda, args.rho, args.angle));
@@ -106,14 +107,15 @@ void add_peer_command(CLI::App& app, Action& action) {
   auto args = std::make_shared<PeerArgs>();
   CLI::App* sub = app.add_subcommand("peer", "Mesh a PSC with another mesher (TetGen, CGAL Mesh_3 or Gmsh) for comparison");
   sub->add_option("tool", args->tool,
-                  "tetgen; tetgen-surface (TetGen -pY keeping the triangles of a mesh); cgal (Mesh_3: facet size lambda, "
+                  "tetgen (TetGen -pq on the input's triangles); tetgen-keep (-pYq: the input's triangles kept); "
+                  "tetgen-surface (TetGen -pY keeping the triangles of a mesh); cgal (Mesh_3: facet size lambda, "
                   "edge size 0.7 lambda, facet angle 25, facet distance lambda/10, radius-edge rho, no cell size, as "
                   "DelPSC); cgal-opt (cgal plus CGAL's perturb and exude); cgal-sized (cgal plus cell size lambda); gmsh "
                   "(Gmsh: the surface classified by --angle, remeshed at edge length 1.5 lambda, Delaunay 3D); gmsh-hxt "
                   "(the same with HXT); rt3-ceiling (not a mesher: CGAL's Regular_triangulation_3 inserting a mesh's "
                   "weighted points in spatial order, the ceiling of an insertion rate)")
       ->required()
-      ->check(CLI::IsMember({"tetgen", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface", "gmsh", "gmsh-hxt",
+      ->check(CLI::IsMember({"tetgen", "tetgen-keep", "cgal", "cgal-opt", "cgal-sized", "tetgen-surface", "gmsh", "gmsh-hxt",
                                     "rt3-ceiling"}));
   sub->add_option("input", args->input, "PSC (.psc.json) or surface (.off, .obj, .stl, .ply); a mesh for tetgen-surface and rt3-ceiling")
       ->required();

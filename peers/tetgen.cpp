@@ -122,11 +122,13 @@ PeerRun run(const std::vector<Point3>& points, const std::vector<Facet>& facets,
 
 }  // namespace
 
-PeerRun run_tetgen_on_psc(const Psc& psc, const TetgenOptions& options) {
+PeerRun run_tetgen_on_psc(const Psc& psc, const TetgenOptions& options, bool keep_surface) {
   std::vector<Facet> facets;
   for (size_t p = 0; p < psc.patches.size(); ++p)
     for (const auto& t : psc.patches[p].triangles) facets.push_back({t, static_cast<int>(p) + 1});
-  return run(psc.vertices, facets, options, false);
+  PeerRun r = run(psc.vertices, facets, options, keep_surface);
+  if (keep_surface) r.tool = "tetgen-keep";
+  return r;
 }
 
 PeerRun run_tetgen_on_surface(const StratifiedMesh& surface, const TetgenOptions& options) {

@@ -28,8 +28,9 @@ struct TetgenOptions {
 };
 
 // Tetrahedralizes the PSC's input surface (every patch triangle a facet,
-// marker = patch id + 1) with -pq: TetGen may split the surface.
-PeerRun run_tetgen_on_psc(const Psc& psc, const TetgenOptions& options);
+// marker = patch id + 1) with -pq: TetGen may split the surface; with
+// keep_surface, -pYq: the input triangles stay as they are.
+PeerRun run_tetgen_on_psc(const Psc& psc, const TetgenOptions& options, bool keep_surface = false);
 
 // Tetrahedralizes the triangles of `surface` (for example DelPSC's own
 // Skl_2 output) with -pYq: the surface is kept as it is, so that volume

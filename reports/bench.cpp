@@ -134,7 +134,8 @@ const char* const kCriteriaNote =
     "  cgal on one closed volume: Polyhedral_mesh_domain_with_features_3 (features at the angle), on any other PSC:\n"
     "  Polyhedral_complex_mesh_domain_3 (a surface per patch with its two volumes, the PSC's curves as features);\n"
     "  gmsh, gmsh-hxt = Gmsh on the input triangles as STL, ClassifySurfaces at the angle, MeshSizeMax 1.5 lambda,\n"
-    "  Algorithm3D Delaunay (1) or HXT (10), one thread, one volume only\n"
+    "  Algorithm3D Delaunay (1) or HXT (10), one thread, one volume only; tetgen = TetGen -pq on the input\n"
+    "  triangles, tetgen-keep = -pYq (the input triangles kept), tetgen-surface = -pYq on DelPSC's surface\n"
     "memory: KB/v = peak of the process / vertices; net/v = (peak - peak before meshing) / vertices, without the\n"
     "  executable, its libraries and the input that every tool's process holds alike\n";
 

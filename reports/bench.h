@@ -12,7 +12,7 @@
 namespace delpsc {
 
 // The tools the bench runs: DelPSC and the peers of `delpsc peer`.
-inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized",
+inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-keep", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized",
                                                  "gmsh", "gmsh-hxt", "rt3-ceiling"};
 std::string bench_tool_list();  // "delpsc, tetgen, ..."
 
@@ -22,7 +22,7 @@ struct BenchOptions {
   std::vector<double> lambda_rel{0.05};  // several values make a size sweep
   double rho = 2.0;
   int repeats = 3;                       // medians over this many runs
-  std::vector<std::string> tools{"delpsc",   "tetgen",   "tetgen-surface", "cgal", "cgal-opt",
+  std::vector<std::string> tools{"delpsc",   "tetgen",   "tetgen-keep", "tetgen-surface", "cgal", "cgal-opt",
                                  "gmsh",     "gmsh-hxt", "rt3-ceiling"};
   bool verify = true;                    // run the checkers on every output
   double time_limit_s = 600;             // per child

@@ -33,6 +33,15 @@ TEST(Tetgen, MeshesTheCubeAndKeepsPatchMarkers) {
   }
 }
 
+// -pYq on the input: the cube's 12 triangles stay, only interior points are added.
+TEST(Tetgen, KeepsTheInputTrianglesWithY) {
+  const PeerRun run = run_tetgen_on_psc(testing::unit_cube_psc(), {}, true);
+  ASSERT_TRUE(run.ok) << run.message;
+  EXPECT_EQ(run.tool, "tetgen-keep");
+  EXPECT_NE(run.command.find("-pYq2"), std::string::npos) << run.command;
+  EXPECT_EQ(run.mesh.triangles.size(), 12u);
+}
+
 TEST(Tetgen, PreservedSurfaceStaysAsGiven) {
   // The cube's own 12 triangles as a "surface output": -Y keeps them.
   StratifiedMesh surface;
