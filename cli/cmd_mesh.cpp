@@ -27,6 +27,7 @@ struct MeshArgs {
   double lambda = 0;
   bool quiet = false;
   bool no_exude = false;
+  bool no_relocate = false;
   bool certify = false;
   int max_refinements = 3;
   MeshParameters params;
@@ -49,6 +50,7 @@ std::string default_mesh_output(const std::string& input) {
 nlohmann::json parameters_json(const MeshArgs& args, const MeshParameters& params) {
   nlohmann::json j = {{"rho", params.criteria.rho},
                       {"sliver_bound", params.criteria.sliver_bound},
+                      {"relocate", params.relocate},
                       {"exude", params.exude},
                       {"exude_share", params.budgets.exude_time_share},
                       {"surface_only", params.surface_only},
@@ -99,6 +101,7 @@ int run_mesh(MeshArgs& args) {
   MeshParameters params = args.params;
   if (args.lambda > 0) params.criteria.lambda = args.lambda;
   params.exude = !args.no_exude;
+  params.relocate = !args.no_relocate;
   const double lambda = params.criteria.lambda > 0 ? params.criteria.lambda
                                                    : params.criteria.lambda_rel * bounding_box(psc.vertices).diagonal();
   if (args.certify) return run_certified_mesh(args, psc, params);
@@ -158,6 +161,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "refine surface triangles with an angle below this (degrees; 0 = off, up to about 30)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 35.0));
+  sub->add_flag("--no-relocate", args->no_relocate, "no relocation of the volume points of slivers");
   sub->add_flag("--no-exude", args->no_exude, "no sliver exudation");
   sub->add_option("--exude-share", args->params.budgets.exude_time_share,
                   "sliver exudation stops after this share of the time spent before it")

@@ -7,6 +7,8 @@ add_library(delpsc_mesher
   mesh2.cpp
   mesh3.cpp
   surface_slivers.cpp
+  move_point.cpp
+  sliver_relocation.cpp
   sliver_exudation.cpp
   output.cpp
   protection.cpp

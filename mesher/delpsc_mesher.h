@@ -64,6 +64,9 @@ struct MeshParameters {
   MeshBudgets budgets;
   // Stop after Mesh2Complex: no tetrahedra in the output.
   bool surface_only = false;
+  // Relocation of volume points of slivers (moves that keep the restricted
+  // facets), before exudation.
+  bool relocate = true;
   // Sliver exudation (weight pumping that keeps the restricted facets).
   bool exude = true;
   // Optional progress callback (called from the meshing thread).
@@ -84,17 +87,21 @@ struct MeshStats {
   long inserted_encroached = 0;  // surface points of facets a skinny tet's orthocenter encroached
   long dropped_points = 0;     // refinement points removed by ball refinement
   long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
+  long relocate_slivers = 0;   // tets below the sliver bound when relocation began
+  long relocate_moves = 0;     // volume points moved (moves kept)
+  long relocate_rejected = 0;  // moves undone: a restricted facet would change
+  long relocate_worse = 0;     // moves undone: the local minimum would not rise
   long exude_slivers = 0;      // tets below the sliver bound when exudation began
   long exude_remaining = 0;    // and when it ended
   long exude_pumps = 0;        // weights pumped (moves made)
   long exude_rejected = 0;     // best moves refused: a restricted facet would change
   long exude_surface_changes = 0;  // moves that changed a restricted facet after all (a bug if not 0)
-  long exude_timed_out = 0;
+  long exude_timed_out = 0;    // 1: stopped by its time share (output then machine-dependent)
   long surface_sliver_points = 0;  // surface points inserted to unfold slivers flat on the surface
-  long surface_sliver_rounds = 0;  // rounds of that (each followed by Mesh2Complex and Mesh3Complex)    // 1: stopped by its time share (output then machine-dependent)
+  long surface_sliver_rounds = 0;  // rounds of that (each followed by Mesh2Complex and Mesh3Complex)
   // seconds_setup: incidences and the AABB trees of the input.
   double seconds_setup = 0, seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
-         seconds_surface_slivers = 0, seconds_exude = 0, seconds_output = 0;
+         seconds_surface_slivers = 0, seconds_relocate = 0, seconds_exude = 0, seconds_output = 0;
 };
 
 struct MeshResult {

@@ -143,6 +143,11 @@ MeshResult Mesher::run() {
       ok = ok && volume(lap);
     }
   }
+  if (ok && !params_.surface_only && params_.relocate && params_.criteria.sliver_bound > 0) {
+    relocate_slivers();
+    lap();
+    ok = budget_message_.empty();
+  }
   if (ok && !params_.surface_only && params_.exude) {
     exude_slivers();
     lap();

@@ -46,6 +46,7 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"lambda_rel", params.criteria.lambda > 0 ? json(nullptr) : json(params.criteria.lambda_rel)},
         {"rho", params.criteria.rho},
         {"surface_only", params.surface_only},
+        {"relocate", params.relocate},
         {"exude", params.exude},
         {"sliver_bound_deg", params.criteria.sliver_bound},
         {"facet_angle_deg", params.criteria.facet_angle},
@@ -77,6 +78,11 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"dropped_points", s.dropped_points},
         {"exact_orthocenters", s.exact_orthocenters},
         {"protecting_balls", s.protecting_balls}}},
+      {"relocation",
+       {{"slivers", s.relocate_slivers},
+        {"moves", s.relocate_moves},
+        {"rejected", s.relocate_rejected},
+        {"worse", s.relocate_worse}}},
       {"exudation",
        {{"slivers", s.exude_slivers},
         {"remaining", s.exude_remaining},
@@ -92,10 +98,11 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"surface", s.seconds_surface},
         {"volume", s.seconds_volume},
         {"surface_slivers", s.seconds_surface_slivers},
+        {"relocate", s.seconds_relocate},
         {"exude", s.seconds_exude},
         {"output", s.seconds_output},
         {"total", s.seconds_setup + s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_surface_slivers +
-                       s.seconds_exude + s.seconds_output}}},
+                       s.seconds_relocate + s.seconds_exude + s.seconds_output}}},
       {"peak_memory_mib", peak_memory_mib()}};
 }
 

@@ -30,18 +30,18 @@ constexpr int kMaxPumps = 3;
 // Surface checks per vertex and sliver (the best candidates first).
 constexpr size_t kSurfaceTries = 4;
 
-struct SliverItem {
-  double angle;
-  std::array<int, 4> ids;
-  CH cell;
-};
-struct WorstFirst {
-  bool operator()(const SliverItem& a, const SliverItem& b) const {
-    return std::tie(a.angle, a.ids) > std::tie(b.angle, b.ids);
-  }
-};
-
 }  // namespace
+
+std::array<int, 4> Mesher::sorted_ids(CH c) const {
+  std::array<int, 4> ids;
+  for (int i = 0; i < 4; ++i) ids[i] = c->vertex(i)->info().id;
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+bool Mesher::holds(const SliverItem& item) const {
+  return rt_.tds().cells().is_used(item.cell) && sorted_ids(item.cell) == item.ids;
+}
 
 double Mesher::cell_dihedral(CH c) const {
   const auto p = [&](int i) { return records_[c->vertex(i)->info().id].p; };
@@ -196,29 +196,15 @@ bool Mesher::pump_keeps_surface(int v, const WP& wp, const PumpZone& zone) {
 void Mesher::pump(int v, double radius, const PumpZone& zone) {
   OldFacets& old = old_;
   old.clear();
-  for (CH c : zone.cells)
-    for (int i = 0; i < 4; ++i) {
-      if (!((c->info().maybe_restricted >> i) & 1) || !finite_facet(Facet(c, i))) continue;
-      auto it = restricted_.find(key_of(Facet(c, i)));
-      if (it == restricted_.end()) continue;
-      old.emplace_back(it->first, std::move(it->second.hits));
-      restricted_.erase(it);
-    }
+  for (CH c : zone.cells) take_restricted(c, old);
   VertexRecord& r = records_[v];
   r.radius = radius;
   const Facet& f = zone.boundary.front();
   rt_.insert_in_hole(r.weighted_point(), zone.cells.begin(), zone.cells.end(), f.first, f.second, r.vh);
   star_.clear();
   rt_.incident_cells(r.vh, std::back_inserter(star_));
-  surface_changed_ = false;
-  for (CH c : star_) {
-    c->tds_data().mark_processed();
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) == r.vh || !c->neighbor(i)->tds_data().processed()) store_facet(Facet(c, i), &old, nullptr);
-  }
-  for (CH c : star_) c->tds_data().clear();
-  for (const auto& [k, h] : old)
-    if (k[0] >= 0) surface_changed_ = true;
+  store_cells_facets(star_, old);
+  if (!gone(old).empty()) surface_changed_ = true;
   if (surface_changed_) ++result_.stats.exude_surface_changes;  // never, pump_keeps_surface() said so
   label_star();
 }
@@ -316,15 +302,11 @@ void Mesher::exude_slivers() {
       std::min(start + params_.budgets.exude_time_share * start, params_.budgets.time_limit_s);
   const double bound = params_.criteria.sliver_bound;
   label_cells();
-  std::priority_queue<SliverItem, std::vector<SliverItem>, WorstFirst> queue;
+  SliverQueue queue;
   auto consider = [&](CH c) {
     if (rt_.is_infinite(c) || c->info().id < 0) return;
     const double angle = cell_dihedral(c);
-    if (angle >= bound) return;
-    std::array<int, 4> ids;
-    for (int i = 0; i < 4; ++i) ids[i] = c->vertex(i)->info().id;
-    std::sort(ids.begin(), ids.end());
-    queue.push({angle, ids, c});
+    if (angle < bound) queue.push({angle, sorted_ids(c), c});
   };
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
   result_.stats.exude_slivers = static_cast<long>(queue.size());
@@ -337,12 +319,7 @@ void Mesher::exude_slivers() {
     }
     const SliverItem item = queue.top();
     queue.pop();
-    CH c = item.cell;
-    if (!rt_.tds().cells().is_used(c)) continue;
-    std::array<int, 4> now;
-    for (int i = 0; i < 4; ++i) now[i] = c->vertex(i)->info().id;
-    std::sort(now.begin(), now.end());
-    if (now != item.ids || c->info().id < 0) continue;
+    if (!holds(item) || item.cell->info().id < 0) continue;
     PumpMove move{-1, 0, item.angle};
     for (int u : item.ids)
       if (pumpable(u) && pumps[u] < kMaxPumps) best_pump(u, move);

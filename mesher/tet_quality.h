@@ -45,6 +45,16 @@ inline double min_dihedral_deg(const Point3& a, const Point3& b, const Point3& c
   return best;
 }
 
+// Six times the signed volume of tetrahedron abcd (positive when d is on
+// the side of abc that a right-handed turn a, b, c points to), in doubles:
+// for the mesher's guesses only, never for a combinatorial decision.
+inline double signed_volume6(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+  const double wx = d[0] - a[0], wy = d[1] - a[1], wz = d[2] - a[2];
+  return ux * (vy * wz - vz * wy) - uy * (vx * wz - vz * wx) + uz * (vx * wy - vy * wx);
+}
+
 // The smallest angle of triangle abc, in degrees (0 for a degenerate one).
 inline double min_triangle_angle_deg(const Point3& a, const Point3& b, const Point3& c) {
   auto len2 = [](const Point3& p, const Point3& q) {

@@ -86,23 +86,44 @@ P3 Mesher::accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP&
   return rt_.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r, s, true);
 }
 
+void Mesher::take_restricted(CH c, OldFacets& old) {
+  for (int i = 0; i < 4; ++i) {
+    if (!((c->info().maybe_restricted >> i) & 1)) continue;
+    const Facet f(c, i);
+    if (!finite_facet(f)) continue;
+    auto it = restricted_.find(key_of(f));
+    if (it == restricted_.end()) continue;
+    old.emplace_back(it->first, std::move(it->second.hits));
+    restricted_.erase(it);
+  }
+}
+
+// Each facet once: a facet between two of the cells is done from the first
+// visited. The visited mark is the TDS's own per-cell flag (clear between
+// CGAL's operations; cleared again below).
+void Mesher::store_cells_facets(const std::vector<CH>& cells, OldFacets& old) {
+  surface_changed_ = false;
+  for (CH c : cells) {
+    c->tds_data().mark_processed();
+    for (int i = 0; i < 4; ++i)
+      if (!c->neighbor(i)->tds_data().processed()) store_facet(Facet(c, i), &old, nullptr);
+  }
+  for (CH c : cells) c->tds_data().clear();
+}
+
+std::vector<Key> Mesher::gone(const OldFacets& old) {
+  std::vector<Key> keys;
+  for (const auto& [k, h] : old)
+    if (k[0] >= 0) keys.push_back(k);
+  return keys;
+}
+
 VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
                           const Facet& boundary, bool* surface_changed) {
   // Facets of the conflict cells vanish or change: take them out.
   OldFacets& old = old_;
   old.clear();
-  for (CH c : cells)
-    for (int i = 0; i < 4; ++i) {
-      if (!((c->info().maybe_restricted >> i) & 1)) continue;
-      const Facet f(c, i);
-      if (!finite_facet(f)) continue;
-      const Key k = key_of(f);
-      auto it = restricted_.find(k);
-      if (it != restricted_.end()) {
-        old.emplace_back(k, std::move(it->second.hits));
-        restricted_.erase(it);
-      }
-    }
+  for (CH c : cells) take_restricted(c, old);
   const int id = add_record(rec);
   in_dirty_.push_back(false);
   VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first, boundary.second);
@@ -110,22 +131,11 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
   records_[id].vh = v;
   star_.clear();
   rt_.incident_cells(v, std::back_inserter(star_));
-  surface_changed_ = false;
-  // Each facet once: a facet through v is shared by two star cells, done
-  // from the first visited. The visited mark is the TDS's own per-cell
-  // flag (clear between CGAL's operations; cleared again below).
-  for (CH c : star_) {
-    c->tds_data().mark_processed();
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) == v || !c->neighbor(i)->tds_data().processed()) store_facet(Facet(c, i), &old, nullptr);
+  store_cells_facets(star_, old);
+  for (const Key& k : gone(old)) {
+    surface_changed_ = true;
+    for (int u : k) mark_dirty(u);
   }
-  for (CH c : star_) c->tds_data().clear();
-  // Whatever is left in `old` was restricted and is gone.
-  for (const auto& [k, h] : old)
-    if (k[0] >= 0) {
-      surface_changed_ = true;
-      for (int u : k) mark_dirty(u);
-    }
   if (surface_changed && surface_changed_) *surface_changed = true;
   mark_dirty(id);
   return v;

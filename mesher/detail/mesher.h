@@ -5,6 +5,7 @@
 //   mesh2.cpp               Mesh2Complex (Disk Condition, size, ball refinement)
 //   mesh3.cpp               Mesh3Complex (labels, orthocenters of skinny tets)
 //   surface_slivers.cpp     surface points that unfold slivers flat on the surface
+//   sliver_relocation.cpp   moves of volume points that keep the restricted facets
 //   sliver_exudation.cpp    weight pumping that keeps the restricted facets
 //   output.cpp              the stratified mesh
 //   mesher.cpp              construction, budgets and the pipeline (run)
@@ -21,6 +22,7 @@
 #include "mesher/apex_sizing.h"
 #include "mesher/ball_topology.h"
 #include "mesher/delpsc_mesher.h"
+#include "mesher/detail/sliver_queue.h"
 #include "mesher/detail/triangulation.h"
 #include "mesher/disk_condition.h"
 #include "mesher/domain.h"
@@ -40,6 +42,9 @@ class Mesher {
     Hits hits;
     CH cell;
   };
+
+  // Restricted facets taken out of the table while their cells change.
+  using OldFacets = std::vector<std::pair<Key, Hits>>;
 
   // --- budgets and progress (mesher.cpp)
   bool out_of_budget();
@@ -82,6 +87,13 @@ class Mesher {
   VH insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
                     const Facet& boundary, bool* surface_changed);
   VH insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed);
+  // Moves the restricted facets of c (those in the table) to `old`.
+  void take_restricted(CH c, OldFacets& old);
+  // Stores the facets of `cells` against `old`, the restricted facets they
+  // replace: surface_changed_ says whether one is new or changed.
+  void store_cells_facets(const std::vector<CH>& cells, OldFacets& old);
+  // The keys left in `old` after store_cells_facets(): restricted before, gone now.
+  static std::vector<Key> gone(const OldFacets& old);
   bool near_protecting_ball(const Point3& x) const;
 
   // --- the restricted surface (restricted_surface.cpp)
@@ -98,7 +110,6 @@ class Mesher {
   // --facet-angle: a restricted triangle of unweighted vertices with an
   // angle below the bound (and a size above the ball floor).
   bool poorly_shaped(const Key& k, double size) const;
-  using OldFacets = std::vector<std::pair<Key, Hits>>;
   void store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done);
   void mark_dirty(int v) {
     if (v < 0 || records_[v].dim < 0) return;
@@ -136,7 +147,33 @@ class Mesher {
   // 2r of a protecting ball (the tetrahedron is then given up).
   bool refine_encroached(const Encroached& enc, CH hint, bool* surface_changed);
 
+  // --- relocation of volume points (sliver_relocation.cpp)
+  struct MoveOutcome {
+    double old_quality = 180;  // smallest dihedral angle of the labelled cells replaced
+    double new_quality = 180;  // and of the labelled cells made
+    bool surface_kept = true;  // every restricted facet as it was, no new one
+  };
+  struct Relocation {
+    double quality;  // the star's smallest dihedral angle there, its cells kept
+    int v;
+    Point3 x;
+  };
+  struct MoveBudget {
+    unsigned char moves = 0, tries = 0;
+  };
+  void relocate_slivers();
+  // `changed`: the cells made by the moves tried (made or undone).
+  bool relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& budget, std::vector<CH>& changed);
+  bool relocatable(int v) const;
+  bool may_move_to(int v, const Point3& x);
+  std::vector<Point3> relocation_candidates(int v, const std::array<int, 4>& ids) const;
+  double labelled_quality(const std::vector<CH>& cells) const;
+  double star_quality_at(int v, const Point3& x) const;  // star_: v's cells
+  MoveOutcome move_volume_point(int v, const Point3& x);
+
   // --- sliver exudation (sliver_exudation.cpp)
+  std::array<int, 4> sorted_ids(CH c) const;
+  bool holds(const SliverItem& item) const;  // the item's cell is still its tetrahedron
   struct PumpZone {
     std::vector<CH> cells;        // in conflict with the pumped point: v's star and more
     std::vector<Facet> boundary;  // the zone's boundary facets, seen from inside

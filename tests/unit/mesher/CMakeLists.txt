@@ -26,3 +26,6 @@ delpsc_add_gtest(test_sliver_exudation LABELS unit
 delpsc_add_gtest(test_mesh_quality LABELS unit
   SOURCES test_mesh_quality.cpp mesh_checks.cpp
   LIBS delpsc_mesher)
+delpsc_add_gtest(test_sliver_relocation LABELS unit
+  SOURCES test_sliver_relocation.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_verify)

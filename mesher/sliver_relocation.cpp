@@ -1,0 +1,180 @@
+// Relocation of volume points (after CGAL's sliver perturber): a volume
+// point of a tetrahedron below the sliver bound moves a short way, away from
+// the plane of its opposite face or towards the ideal apex above that face.
+// A move stays only if the smallest dihedral angle of the labelled cells it
+// replaces goes up and every restricted facet keeps its patches (and no new
+// one appears); otherwise the point is moved back, which gives back the same
+// cells and facets (the regular triangulation of a point set is unique). The
+// output is then still the restricted Delaunay complex of its weighted
+// points, with the Disk Condition read off the same facets. Only unweighted
+// volume points move, never within 2r of a protecting ball (Mesh3Complex's
+// rule for volume points) and never out of their volume; their cells then
+// never meet a curve (D1 lies in the balls, where some ball's power is
+// negative and theirs is not). The work is bounded by counts, not by time.
+#include <algorithm>
+#include <cmath>
+
+#include "mesher/detail/mesher.h"
+#include "mesher/tet_quality.h"
+
+namespace delpsc::mesher {
+namespace {
+
+// Moves per point: each must raise the local minimum. Moves tried per point
+// (made or undone) and per sliver, the best-looking candidates first: the
+// caps bound the work.
+constexpr unsigned char kMaxMoves = 4;
+constexpr unsigned char kMaxTriesPerPoint = 12;
+constexpr size_t kTries = 4;
+// Candidate steps: along the opposite face's normal, in mean edge lengths
+// of that face, and towards the ideal apex, as fractions of the way.
+constexpr double kNormalSteps[] = {0.05, 0.1, 0.2, 0.3};
+constexpr double kApexSteps[] = {0.15, 0.3, 0.5};
+
+using V3d = std::array<double, 3>;
+V3d sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Point3 along(const Point3& p, const V3d& d, double t) { return {p[0] + t * d[0], p[1] + t * d[1], p[2] + t * d[2]}; }
+
+}  // namespace
+
+bool Mesher::relocatable(int v) const {
+  const VertexRecord& r = records_[v];
+  return r.dim == 3 && r.ball < 0 && r.radius == 0 && r.vh != VH();
+}
+
+// Where v may go: away from the protecting balls, inside its own volume, on
+// no other vertex.
+bool Mesher::may_move_to(int v, const Point3& x) {
+  if (near_protecting_ball(x)) return false;
+  RT::Locate_type lt;
+  int li, lj;
+  rt_.locate(WP(to_cgal(x), 0.0), lt, li, lj, records_[v].vh->cell());
+  if (lt == RT::VERTEX) return false;
+  return domain_.volume_of(to_cgal(x)) == records_[v].element;
+}
+
+// The candidate positions of v for the sliver with vertex ids `ids`.
+std::vector<Point3> Mesher::relocation_candidates(int v, const std::array<int, 4>& ids) const {
+  std::array<Point3, 3> f;
+  int n = 0;
+  for (int u : ids)
+    if (u != v) f[n++] = records_[u].p;
+  const Point3& p = records_[v].p;
+  const V3d a = sub(f[1], f[0]), b = sub(f[2], f[0]);
+  V3d normal{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  const double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  if (!(len > 0)) return {};
+  const V3d up = sub(p, f[0]);
+  const double side = up[0] * normal[0] + up[1] * normal[1] + up[2] * normal[2] < 0 ? -1 : 1;
+  for (double& c : normal) c *= side / len;
+  const double edge = (distance(f[0], f[1]) + distance(f[1], f[2]) + distance(f[2], f[0])) / 3;
+  const Point3 centroid{(f[0][0] + f[1][0] + f[2][0]) / 3, (f[0][1] + f[1][1] + f[2][1]) / 3,
+                        (f[0][2] + f[1][2] + f[2][2]) / 3};
+  const Point3 apex = along(centroid, normal, std::sqrt(2.0 / 3.0) * edge);  // the regular tetrahedron's
+  std::vector<Point3> out;
+  for (double s : kNormalSteps) out.push_back(along(p, normal, s * edge));
+  for (double t : kApexSteps) out.push_back(along(p, sub(apex, p), t));
+  return out;
+}
+
+double Mesher::labelled_quality(const std::vector<CH>& cells) const {
+  double q = 180;
+  for (CH c : cells)
+    if (!rt_.is_infinite(c) && c->info().id >= 0) q = std::min(q, cell_dihedral(c));
+  return q;
+}
+
+// The smallest dihedral angle of v's labelled star cells with v at x and
+// the cells kept (a guess of the move's worth); -1 when a cell of the star
+// would turn over (x outside the star's kernel).
+double Mesher::star_quality_at(int v, const Point3& x) const {
+  double q = 180;
+  for (CH c : star_) {
+    std::array<Point3, 4> now, moved;
+    for (int i = 0; i < 4; ++i) {
+      const int u = c->vertex(i)->info().id;
+      now[i] = records_[u].p;
+      moved[i] = u == v ? x : now[i];
+    }
+    const double before = signed_volume6(now[0], now[1], now[2], now[3]);
+    const double after = signed_volume6(moved[0], moved[1], moved[2], moved[3]);
+    if (!(before * after > 0)) return -1;
+    if (c->info().id >= 0) q = std::min(q, min_dihedral_deg(moved[0], moved[1], moved[2], moved[3]));
+  }
+  return q;
+}
+
+// The best allowed move of a vertex of the sliver, the best-looking
+// candidates tried first; false when none raised the local minimum with the
+// surface kept (each refused move undone).
+bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& budget, std::vector<CH>& changed) {
+  std::vector<Relocation> candidates;
+  for (int v : item.ids) {
+    if (!relocatable(v) || budget[v].moves >= kMaxMoves || budget[v].tries >= kMaxTriesPerPoint) continue;
+    star_.clear();
+    rt_.incident_cells(records_[v].vh, std::back_inserter(star_));
+    const double now = labelled_quality(star_);
+    for (const Point3& x : relocation_candidates(v, item.ids)) {
+      const double q = star_quality_at(v, x);
+      if (q > now) candidates.push_back({q, v, x});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Relocation& a, const Relocation& b) { return a.quality > b.quality; });
+  MeshStats& stats = result_.stats;
+  size_t tried = 0;
+  changed.clear();
+  for (const Relocation& c : candidates) {
+    if (tried == kTries) break;
+    if (budget[c.v].tries >= kMaxTriesPerPoint || !may_move_to(c.v, c.x)) continue;
+    ++tried;
+    ++budget[c.v].tries;
+    const Point3 from = records_[c.v].p;
+    const MoveOutcome m = move_volume_point(c.v, c.x);
+    if (m.surface_kept && m.new_quality > m.old_quality) {
+      ++budget[c.v].moves;
+      ++stats.relocate_moves;
+      changed.insert(changed.end(), star_.begin(), star_.end());
+      return true;
+    }
+    ++(m.surface_kept ? stats.relocate_worse : stats.relocate_rejected);
+    move_volume_point(c.v, from);
+    // The same tetrahedra as before, in new cells: queued again.
+    changed.insert(changed.end(), star_.begin(), star_.end());
+  }
+  return false;
+}
+
+// Worst tetrahedron first; a tetrahedron whose angle changed since it was
+// queued (a vertex moved) waits for its turn again.
+void Mesher::relocate_slivers() {
+  phase_ = "relocate";
+  const double start = seconds();
+  const double bound = params_.criteria.sliver_bound;
+  label_cells();
+  SliverQueue queue;
+  auto consider = [&](CH c) {
+    if (rt_.is_infinite(c) || c->info().id < 0) return;
+    const double angle = cell_dihedral(c);
+    if (angle < bound) queue.push({angle, sorted_ids(c), c});
+  };
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
+  result_.stats.relocate_slivers = static_cast<long>(queue.size());
+  std::vector<MoveBudget> budget(records_.size());
+  std::vector<CH> changed;
+  while (!queue.empty() && !out_of_budget()) {
+    const SliverItem item = queue.top();
+    queue.pop();
+    if (!holds(item) || item.cell->info().id < 0) continue;
+    if (cell_dihedral(item.cell) != item.angle) {
+      consider(item.cell);
+      continue;
+    }
+    relocate_sliver(item, budget, changed);
+    for (CH c : changed)
+      if (rt_.tds().cells().is_used(c)) consider(c);
+  }
+  result_.stats.seconds_relocate = seconds() - start;
+}
+
+}  // namespace delpsc::mesher

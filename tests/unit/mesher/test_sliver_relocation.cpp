@@ -1,0 +1,79 @@
+// Relocation of volume points: it raises the smallest dihedral angle, moves
+// volume points only, leaves the restricted surface as it was, and verify
+// (tbp included) still certifies the result.
+#include <algorithm>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+#include "mesher/delpsc_mesher.h"
+#include "mesher/tet_quality.h"
+#include "mesher_test_helpers.h"
+#include "psc/import_surface.h"
+#include "verify/verify.h"
+
+namespace delpsc::testing {
+namespace {
+
+double min_dihedral(const StratifiedMesh& m) {
+  double best = 180;
+  for (const auto& t : m.tets)
+    best = std::min(best, mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]],
+                                                   m.points[t.v[3]]));
+  return best;
+}
+
+// Without exudation, so that only relocation differs.
+MeshResult mesh(const Psc& psc, bool relocate) {
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.03;
+  p.exude = false;
+  p.relocate = relocate;
+  return mesh_psc(psc, p);
+}
+
+TEST(SliverRelocation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
+  const std::string path = std::string(DELPSC_CGAL_DATA) + "/fandisk.off";
+  if (!std::ifstream(path)) GTEST_SKIP() << "run scripts/setup.sh for " << path;
+  const Psc psc = load_psc(path);
+  const MeshResult plain = mesh(psc, false);
+  const MeshResult moved = mesh(psc, true);
+  ASSERT_EQ(moved.status, MeshStatus::Ok) << moved.message;
+  EXPECT_GT(moved.stats.relocate_moves, 0);
+  EXPECT_GT(moved.stats.relocate_rejected + moved.stats.relocate_worse, 0);  // undos happened
+  // The same points but volume points, in the same numbering, and the same surface.
+  ASSERT_EQ(plain.mesh.points.size(), moved.mesh.points.size());
+  long volume_moved = 0;
+  for (size_t i = 0; i < plain.mesh.points.size(); ++i) {
+    EXPECT_EQ(plain.mesh.weights[i], moved.mesh.weights[i]) << i;
+    if (plain.mesh.point_dimension[i] == 3) volume_moved += plain.mesh.points[i] != moved.mesh.points[i];
+    else EXPECT_EQ(plain.mesh.points[i], moved.mesh.points[i]) << i;
+  }
+  EXPECT_GT(volume_moved, 0);
+  ASSERT_EQ(plain.mesh.triangles.size(), moved.mesh.triangles.size());
+  for (size_t i = 0; i < plain.mesh.triangles.size(); ++i) {
+    EXPECT_EQ(plain.mesh.triangles[i].v, moved.mesh.triangles[i].v) << i;
+    EXPECT_EQ(plain.mesh.triangles[i].patch, moved.mesh.triangles[i].patch) << i;
+  }
+  EXPECT_GT(min_dihedral(moved.mesh), min_dihedral(plain.mesh));
+  VerifyOptions o;
+  o.checks = {"vertices", "tbp", "topology"};
+  const VerifyReport r = verify_mesh(psc, moved.mesh, o);
+  for (const auto& c : r.checks)
+    EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << (c.findings.empty() ? "" : c.findings[0].message);
+}
+
+TEST(SliverRelocation, Deterministic) {
+  const Psc psc = unit_cube();
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.05;
+  p.exude = false;
+  const MeshResult a = mesh_psc(psc, p), b = mesh_psc(psc, p);
+  EXPECT_EQ(a.mesh.points, b.mesh.points);
+  ASSERT_EQ(a.mesh.tets.size(), b.mesh.tets.size());
+  for (size_t i = 0; i < a.mesh.tets.size(); ++i) EXPECT_EQ(a.mesh.tets[i].v, b.mesh.tets[i].v);
+}
+
+}  // namespace
+}  // namespace delpsc::testing
