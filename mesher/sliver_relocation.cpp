@@ -130,15 +130,15 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
     ++tried;
     ++budget[c.v].tries;
     const Point3 from = records_[c.v].p;
-    const MoveOutcome m = move_volume_point(c.v, c.x);
-    if (m.surface_kept && m.new_quality > m.old_quality) {
+    const MoveOutcome m = try_move(c.v, c.x, old_);
+    if (m.better()) {
       ++budget[c.v].moves;
       ++stats.relocate_moves;
       changed.insert(changed.end(), star_.begin(), star_.end());
       return true;
     }
-    ++(m.surface_kept ? stats.relocate_worse : stats.relocate_rejected);
-    move_volume_point(c.v, from);
+    ++(m.surface_checked ? stats.relocate_rejected : stats.relocate_worse);
+    move_back(c.v, from, old_, m.surface_checked);
     // The same tetrahedra as before, in new cells: queued again.
     changed.insert(changed.end(), star_.begin(), star_.end());
   }

@@ -36,13 +36,12 @@ inline double min_dihedral_deg(const Point3& a, const Point3& b, const Point3& c
     n[i] = m;
     len[i] = std::sqrt(dot(m, m));
   }
-  double best = 180;
+  // The smallest angle is at the smallest cosine between outward normals:
+  // one acos, not six.
+  double cosine = 1;
   for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double cosine = std::clamp(dot(n[i], n[j]) / (len[i] * len[j]), -1.0, 1.0);
-      best = std::min(best, 180.0 - std::acos(cosine) * 180.0 / 3.14159265358979323846);
-    }
-  return best;
+    for (int j = i + 1; j < 4; ++j) cosine = std::min(cosine, dot(n[i], n[j]) / (len[i] * len[j]));
+  return 180.0 - std::acos(std::max(cosine, -1.0)) * 180.0 / 3.14159265358979323846;
 }
 
 // Six times the signed volume of tetrahedron abcd (positive when d is on

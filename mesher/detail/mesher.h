@@ -149,9 +149,11 @@ class Mesher {
 
   // --- relocation of volume points (sliver_relocation.cpp)
   struct MoveOutcome {
-    double old_quality = 180;  // smallest dihedral angle of the labelled cells replaced
-    double new_quality = 180;  // and of the labelled cells made
-    bool surface_kept = true;  // every restricted facet as it was, no new one
+    double old_quality = 180;   // smallest dihedral angle of the labelled cells replaced
+    double new_quality = 180;   // and of the labelled cells made
+    bool surface_checked = false;  // only when the quality rose
+    bool surface_kept = false;  // every restricted facet as it was, no new one
+    bool better() const { return surface_checked && surface_kept && new_quality > old_quality; }
   };
   struct Relocation {
     double quality;  // the star's smallest dihedral angle there, its cells kept
@@ -169,7 +171,13 @@ class Mesher {
   std::vector<Point3> relocation_candidates(int v, const std::array<int, 4>& ids) const;
   double labelled_quality(const std::vector<CH>& cells) const;
   double star_quality_at(int v, const Point3& x) const;  // star_: v's cells
-  MoveOutcome move_volume_point(int v, const Point3& x);
+  // move_point.cpp: a move, and its undo (the same cells come back, and
+  // their restricted facets from `saved` unless the move stored new ones).
+  MoveOutcome try_move(int v, const Point3& x, OldFacets& saved);
+  void move_back(int v, const Point3& x, OldFacets& saved, bool recompute);
+  std::vector<CH> shift_point(int v, const Point3& x, OldFacets& old, double* old_quality);
+  void mark_kept_facets(const std::vector<CH>& cells, const OldFacets& saved);
+  void restore_facets(const std::vector<CH>& cells, OldFacets& saved, OldFacets& taken);
 
   // --- sliver exudation (sliver_exudation.cpp)
   std::array<int, 4> sorted_ids(CH c) const;
