@@ -13,6 +13,7 @@ namespace mesher {
 // points may leave a few new ones; two rounds take nearly all.
 constexpr int kSurfaceSliverRounds = 3;
 constexpr int kVolumeRounds = 8;
+constexpr int kSliverRounds = 2;
 
 Mesher::Mesher(const Psc& psc, const MeshParameters& params)
     : psc_(psc),
@@ -143,15 +144,20 @@ MeshResult Mesher::run() {
       ok = ok && volume(lap);
     }
   }
-  if (ok && !params_.surface_only && params_.relocate && params_.criteria.sliver_bound > 0) {
+  // Exudation, then relocation of the points it did not pump and exudation
+  // again. Each accepted pump or move raises the smallest angle of the
+  // cells it replaces, so the smallest angle of the mesh never drops: this
+  // order is never worse than exudation alone (relocation first can leave a
+  // sliver exudation cannot undo, where exudation alone did better).
+  const bool slivers = ok && !params_.surface_only;
+  if (slivers && params_.exude) exude_slivers();
+  const bool relocate = params_.relocate && params_.criteria.sliver_bound > 0;
+  for (int round = 0; slivers && relocate && ok && round < kSliverRounds; ++round) {
     relocate_slivers();
-    lap();
     ok = budget_message_.empty();
+    if (ok && params_.exude) exude_slivers();
   }
-  if (ok && !params_.surface_only && params_.exude) {
-    exude_slivers();
-    lap();
-  }
+  lap();
   phase_ = "output";
   if (!params_.surface_only && !ok) label_cells();
   output();

@@ -309,7 +309,7 @@ void Mesher::exude_slivers() {
     if (angle < bound) queue.push({angle, sorted_ids(c), c});
   };
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
-  result_.stats.exude_slivers = static_cast<long>(queue.size());
+  if (result_.stats.seconds_exude == 0) result_.stats.exude_slivers = static_cast<long>(queue.size());  // the first pass's
   std::vector<unsigned char> pumps(records_.size(), 0);
   long steps = 0;
   while (!queue.empty()) {
@@ -335,7 +335,7 @@ void Mesher::exude_slivers() {
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c)
     below += c->info().id >= 0 && cell_dihedral(c) < bound;
   result_.stats.exude_remaining = below;
-  result_.stats.seconds_exude = seconds() - start;
+  result_.stats.seconds_exude += seconds() - start;
 }
 
 }  // namespace delpsc::mesher

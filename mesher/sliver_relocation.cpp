@@ -42,10 +42,18 @@ bool Mesher::relocatable(int v) const {
   return r.dim == 3 && r.ball < 0 && r.radius == 0 && r.vh != VH();
 }
 
-// Where v may go: away from the protecting balls, inside its own volume, on
-// no other vertex.
+// Where v may go: away from the protecting balls, at least twice a pumped
+// neighbour's radius from it (exudation's bound on pumped radii still holds
+// then), inside its own volume, on no other vertex.
 bool Mesher::may_move_to(int v, const Point3& x) {
   if (near_protecting_ball(x)) return false;
+  std::vector<VH> around;
+  rt_.adjacent_vertices(records_[v].vh, std::back_inserter(around));
+  for (VH u : around) {
+    if (rt_.is_infinite(u)) continue;
+    const VertexRecord& q = records_[u->info().id];
+    if (q.ball < 0 && q.radius > 0 && distance(x, q.p) < 2 * q.radius) return false;
+  }
   RT::Locate_type lt;
   int li, lj;
   rt_.locate(WP(to_cgal(x), 0.0), lt, li, lj, records_[v].vh->cell());
@@ -159,7 +167,7 @@ void Mesher::relocate_slivers() {
     if (angle < bound) queue.push({angle, sorted_ids(c), c});
   };
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
-  result_.stats.relocate_slivers = static_cast<long>(queue.size());
+  if (result_.stats.seconds_relocate == 0) result_.stats.relocate_slivers = static_cast<long>(queue.size());  // the first pass's
   std::vector<MoveBudget> budget(records_.size());
   std::vector<CH> changed;
   while (!queue.empty() && !out_of_budget()) {
@@ -174,7 +182,7 @@ void Mesher::relocate_slivers() {
     for (CH c : changed)
       if (rt_.tds().cells().is_used(c)) consider(c);
   }
-  result_.stats.seconds_relocate = seconds() - start;
+  result_.stats.seconds_relocate += seconds() - start;
 }
 
 }  // namespace delpsc::mesher
