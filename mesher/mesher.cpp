@@ -153,8 +153,10 @@ MeshResult Mesher::run() {
   if (slivers && params_.exude) exude_slivers();
   const bool relocate = params_.relocate && params_.criteria.sliver_bound > 0;
   for (int round = 0; slivers && relocate && ok && round < kSliverRounds; ++round) {
+    const long moves = stats.relocate_moves;
     relocate_slivers();
     ok = budget_message_.empty();
+    if (stats.relocate_moves == moves) break;  // nothing moved: exudation would find what it left
     if (ok && params_.exude) exude_slivers();
   }
   lap();
