@@ -54,7 +54,9 @@ TEST(MeshQuality, RadiusEdgeBoundedAwayFromProtectingBalls) {
   for (const Psc& psc : {torus(), unit_cube()}) {
     MeshParameters p;
     p.criteria.lambda_rel = 0.05;
-    p.exude = false;  // pumped weights move orthocenters: the bound is Mesh3Complex's
+    // Pumped weights and moved points move orthocenters: the bound is Mesh3Complex's.
+    p.exude = false;
+    p.relocate = false;
     const MeshResult r = mesh_psc(psc, p);
     ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
     const StratifiedMesh& m = r.mesh;

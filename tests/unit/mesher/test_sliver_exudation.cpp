@@ -28,6 +28,7 @@ MeshResult mesh(const Psc& psc, bool exude) {
   MeshParameters p;
   p.criteria.lambda_rel = 0.03;
   p.exude = exude;
+  p.relocate = false;  // exudation alone
   return mesh_psc(psc, p);
 }
 
