@@ -16,10 +16,19 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 
+# AddressSanitizer + UBSan (scripts/test.sh --sanitize builds build-asan with it). Every
+# UBSan report aborts (-fno-sanitize-recover), so a test with a report fails. With clang
+# the same tree carries libFuzzer's coverage (fuzzer-no-link) and builds the reader
+# harnesses of tests/fuzz_readers (DELPSC_FUZZ): CI builds one extra tree, not two.
 option(DELPSC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+set(DELPSC_FUZZ OFF)
 if(DELPSC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(DELPSC_FUZZ ON)
+  endif()
 endif()
 
 # Warnings for our own targets only (CGAL and VTK headers are included as SYSTEM).

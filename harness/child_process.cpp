@@ -15,8 +15,45 @@
 #include <stdexcept>
 #include <thread>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define DELPSC_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DELPSC_ASAN 1
+#endif
+#endif
+
+extern char** environ;
+
 namespace delpsc {
 namespace {
+
+#ifdef DELPSC_ASAN
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+
+// The environment of a child under a memory limit in an ASan build: ours,
+// with ASAN_OPTIONS extended by the limit (built before fork: the child may
+// only make async-signal-safe calls).
+std::vector<std::string> child_environment(long memory_mb) {
+  std::vector<std::string> env;
+  std::string asan;
+  for (char** e = environ; *e; ++e) {
+    const std::string var = *e;
+    if (var.rfind("ASAN_OPTIONS=", 0) == 0) asan = var.substr(13);
+    else env.push_back(var);
+  }
+  env.push_back("ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "soft_rss_limit_mb=" + std::to_string(memory_mb));
+  return env;
+}
+
+bool says_out_of_memory(const std::string& err) {
+  for (const char* s : {"std::bad_alloc", "out of memory", "RSS limit", "rss limit", "Cannot allocate memory"})
+    if (err.find(s) != std::string::npos) return true;
+  return false;
+}
 
 std::string slurp_and_remove(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -43,6 +80,7 @@ std::string ChildResult::describe() const {
     case Outcome::TimedOut: s << "timed out after " << seconds << " s"; break;
     case Outcome::NotStarted: s << "could not start"; break;
   }
+  if (out_of_memory) s << ", out of memory";
   return s.str();
 }
 
@@ -50,6 +88,17 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& l
   ChildResult result;
   if (argv.empty()) return result;
   const std::string out_path = temp_name(".out"), err_path = temp_name(".err");
+  std::vector<std::string> env_strings;
+  std::vector<char*> envp;
+  const bool asan_limit = kAsan && limits.memory_mb > 0;
+  if (asan_limit) {
+    env_strings = child_environment(limits.memory_mb);
+    for (std::string& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
+  }
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
@@ -57,7 +106,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& l
     // Child: limits, redirections, its own process group (so a kill reaches
     // whatever it starts), then exec. Only async-signal-safe calls here.
     ::setpgid(0, 0);
-    if (limits.memory_mb > 0) {
+    if (limits.memory_mb > 0 && !asan_limit) {
       rlimit rl;
       rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(limits.memory_mb) * 1024 * 1024;
       ::setrlimit(RLIMIT_AS, &rl);
@@ -70,10 +119,8 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& l
     ::dup2(out, 1);
     ::dup2(err, 2);
     if (!workdir.empty() && ::chdir(workdir.c_str()) != 0) ::_exit(127);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    ::execvp(args[0], args.data());
+    if (asan_limit) ::execvpe(args[0], args.data(), envp.data());
+    else ::execvp(args[0], args.data());
     ::_exit(127);
   }
   int status = 0;
@@ -107,6 +154,9 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& l
     result.outcome = ChildResult::Outcome::Crashed;
     result.signal = WTERMSIG(status);
   }
+  result.out_of_memory = limits.memory_mb > 0 && result.outcome != ChildResult::Outcome::TimedOut &&
+                         !(result.outcome == ChildResult::Outcome::Exited && result.exit_code == 0) &&
+                         says_out_of_memory(result.err);
   return result;
 }
 

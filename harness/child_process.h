@@ -10,7 +10,11 @@ namespace delpsc {
 
 struct ChildLimits {
   double seconds = 0;    // wall-clock limit; 0 = none. The child is killed past it.
-  long memory_mb = 0;    // address-space limit (RLIMIT_AS); 0 = none
+  // Address-space limit (RLIMIT_AS); 0 = none. In an AddressSanitizer build
+  // (which reserves terabytes of shadow address space, so RLIMIT_AS would stop
+  // every sanitized child at its start) it is ASan's soft_rss_limit_mb instead,
+  // passed in ASAN_OPTIONS: only a sanitized child obeys it.
+  long memory_mb = 0;
 };
 
 struct ChildResult {
@@ -22,7 +26,11 @@ struct ChildResult {
   long peak_rss_kb = 0;   // the child's maximum resident set size
   std::string out;        // its standard output
   std::string err;        // its standard error
-  // "exited 0", "crashed (signal 11)", "timed out after 30 s", ...
+  // Under a memory limit, the child failed for want of memory (std::bad_alloc,
+  // "out of memory", or ASan's RSS limit in its standard error).
+  bool out_of_memory = false;
+  // "exited 0", "crashed (signal 11)", "timed out after 30 s",
+  // "exited 3, out of memory (limit 200 MB)", ...
   std::string describe() const;
 };
 

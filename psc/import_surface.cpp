@@ -120,7 +120,7 @@ void orient_consistently(std::vector<Tri>& tris, const EdgeMap& edges, std::vect
         component[u] = next;
         // Only two-triangle edges carry an orientation constraint.
         if (edges.at(key).size() == 2) {
-          auto runs_forward = [&](int tri) {
+          auto runs_forward = [&, key = key](int tri) {
             for (int i = 0; i < 3; ++i)
               if (edge_key(tris[tri][i], tris[tri][(i + 1) % 3]) == key) return tris[tri][i] < tris[tri][(i + 1) % 3];
             return false;

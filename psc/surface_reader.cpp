@@ -3,6 +3,8 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -103,11 +105,91 @@ class OffParser {
   int line_ = 0;
 };
 
-bool has_off_extension(const std::string& path) {
+bool has_extension(const std::string& path, const char* wanted) {
   if (path.size() < 4) return false;
   std::string ext = path.substr(path.size() - 4);
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".off";
+  return ext == wanted;
+}
+
+// CGAL's PLY reader (5.5) trusts the header where it reads: a "property" line
+// is added to the last element declared without checking that there is one
+// (std::vector::back() of an empty vector), and the first property named x, y
+// or z of a vertex element (source or target of a halfedge element) is cast to
+// the type CGAL expects (float or double; unsigned int) and dereferenced
+// unchecked when it has another. Both are undefined behaviour, found by the ply
+// fuzz harnesses (tests/fuzz_readers/findings/ply_*): refused here, before
+// CGAL reads.
+void check_ply_header(const std::string& path) {
+  static const std::set<std::string> scalars = {"char",  "int8",   "uchar", "uint8",   "short",  "int16",
+                                                "ushort", "uint16", "int",   "int32",   "uint",   "uint32",
+                                                "float", "float32", "double", "float64"};
+  static const std::set<std::string> list_sizes = {"uchar", "uint8", "char", "int8", "ushort", "uint16",
+                                                   "short", "int16", "uint", "uint32", "int",   "int32"};
+  std::ifstream in(path, std::ios::binary);
+  const std::uintmax_t bytes = file_bytes(path);
+  std::string line, element, format;
+  bool any_element = false;
+  long long items = 0;
+  int properties = 0;  // those CGAL reads (it skips unknown types silently)
+  int element_line = 0;
+  std::map<std::string, bool> seen;  // first property of each name in this element
+  auto fail = [&](int number, const std::string& why) {
+    throw InputError("ply-syntax", path, path + " line " + std::to_string(number) + ": " + why + " [ply-syntax]");
+  };
+  // CGAL reads an element's items property by property: an element without a
+  // property it reads consumes nothing, so a large count loops (and a vertex
+  // element grows its points) until memory runs out. Found by ply_ascii.
+  auto end_element = [&] {
+    if (!any_element || items == 0) return;
+    if (properties == 0)
+      fail(element_line, "element " + element + " claims " + std::to_string(items) + " items but has no readable property");
+    const long long min_bytes = format == "ascii" ? 2LL * properties : properties;
+    require_count_fits(items, min_bytes, bytes, path, path + " line " + std::to_string(element_line), element + " items");
+  };
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream ls(line);
+    std::string keyword;
+    ls >> keyword;
+    if (number == 2) ls >> format;
+    if (keyword == "end_header") {
+      end_element();
+      return;
+    }
+    if (keyword == "element") {
+      end_element();
+      any_element = true;
+      element.clear();
+      items = 0;
+      properties = 0;
+      element_line = number;
+      ls >> element >> items;  // CGAL reads the count as std::size_t: "-9" would wrap around
+      if (items < 0) fail(number, "element " + element + " has a negative count");
+      seen.clear();
+    }
+    if (keyword != "property") continue;
+    if (!any_element) fail(number, "a property before any element");
+    std::string type, name;
+    ls >> type >> name;
+    if (type == "list") {  // property list SIZE_TYPE INDEX_TYPE NAME
+      const std::string size_type = name;
+      std::string index_type;
+      ls >> index_type >> name;
+      if (list_sizes.count(size_type) && scalars.count(index_type)) ++properties;
+    } else if (scalars.count(type)) {
+      ++properties;
+    }
+    if (seen[name]) continue;
+    seen[name] = true;
+    const bool vertex = element == "vertex" || element == "vertices";
+    if (vertex && (name == "x" || name == "y" || name == "z") &&
+        !(type == "float" || type == "float32" || type == "double" || type == "float64"))
+      fail(number, "vertex coordinate " + name + " has type " + type + "; it must be float or double");
+    if (element == "halfedge" && (name == "source" || name == "target") && !(type == "uint" || type == "uint32"))
+      fail(number, "halfedge " + name + " has type " + type + "; it must be uint");
+  }
+  // CGAL then reads the elements from the end of the file (found by ply_ascii).
+  throw InputError("ply-syntax", path, path + ": the header has no end_header line [ply-syntax]");
 }
 
 }  // namespace
@@ -120,12 +202,13 @@ TriangleSoup read_triangle_soup(const std::string& path) {
     if (probe.peek() == std::ifstream::traits_type::eof())
       throw InputError("file-empty", path, path + ": the file is empty");
   }
-  if (has_off_extension(path)) {
+  if (has_extension(path, ".off")) {
     std::ifstream in(path, std::ios::binary);
     TriangleSoup soup = OffParser(in, path).parse();
     if (soup.triangles.empty()) throw InputError("surface-readable", path, path + ": holds no triangle");
     return soup;
   }
+  if (has_extension(path, ".ply")) check_ply_header(path);
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;

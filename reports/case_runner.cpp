@@ -2,6 +2,7 @@
 
 #include "reports/expected_failures.h"
 
+#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,6 +30,7 @@ bool file_exists(const std::string& path) {
 }
 
 std::string outcome_of(const ChildResult& r) {
+  if (r.out_of_memory) return "out_of_memory";
   switch (r.outcome) {
     case ChildResult::Outcome::Crashed: return "crash";
     case ChildResult::Outcome::TimedOut: return "timeout";
@@ -38,11 +40,34 @@ std::string outcome_of(const ChildResult& r) {
   switch (r.exit_code) {
     case 0: return "ok";
     case 1: return "failed";
-    case 2: return "bad_input";
+    case 2:  // the writers' InputError (psc/atomic_file.h): a full disk, a read-only folder
+      return r.err.find("cannot write ") != std::string::npos ? "write_failed" : "bad_input";
     case 4: return "undecided";  // a check could not decide: never a pass, never a crash
     default: return "error";
   }
 }
+
+// A child killed while writing leaves its temporary (NAME.tmp.PID, see
+// psc/atomic_file.h) behind: once the step is over every such file in the case's
+// folder is a partial output, removed here and named in the step's record.
+json remove_partial_outputs(const std::string& dir) {
+  json removed = json::array();
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return removed;
+  std::vector<std::string> names;
+  while (dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    if (n.find(".tmp.") != std::string::npos) names.push_back(n);
+  }
+  ::closedir(d);
+  std::sort(names.begin(), names.end());
+  for (const std::string& n : names)
+    if (std::remove((dir + "/" + n).c_str()) == 0) removed.push_back(n);
+  return removed;
+}
+
+// The first line of a child's standard error (what a full disk says).
+std::string first_line(const std::string& text) { return text.substr(0, std::min(text.find('\n'), size_t{300})); }
 
 json step_record(const ChildResult& r, const std::vector<std::string>& argv) {
   std::string command;
@@ -105,6 +130,7 @@ json render_pictures(const std::string& mesh, const std::string& dir, const RunC
     ChildLimits limits;
     limits.seconds = 120;
     const ChildResult r = run_child(argv, limits);
+    remove_partial_outputs(dir);  // a picture half-written when the renderer died
     if (r.outcome == ChildResult::Outcome::Exited && r.exit_code == 0) pictures.push_back(name);
   }
   return pictures;
@@ -159,14 +185,21 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   // The mesher's own budget ends first; the grace catches a hang.
   limits.seconds = p.time_limit_s + std::min(30.0, std::max(3.0, 0.25 * p.time_limit_s));
   limits.memory_mb = p.memory_mb;
+  // Outputs of an earlier run into the same folder must not pass for this one's.
+  for (const std::string& stale : {mesh, mesh_report, dir + "/verify.json"}) std::remove(stale.c_str());
   const ChildResult meshed = run_child(argv, limits);
   rec["mesh"] = step_record(meshed, argv);
+  if (json removed = remove_partial_outputs(dir); !removed.empty()) rec["mesh"]["partial_outputs_removed"] = removed;
   if (json r = read_json_file(mesh_report); !r.is_null()) {
     rec["mesh"]["report"] = r;
     if (r.contains("status") && r["status"] == "budget_exhausted") rec["mesh"]["outcome"] = "budget_exhausted";
   }
   const std::string mesh_outcome = rec["mesh"]["outcome"];
-  if (mesh_outcome == "crash" || mesh_outcome == "timeout") return finish(mesh_outcome, "the mesher " + meshed.describe());
+  if (mesh_outcome == "crash" || mesh_outcome == "timeout" || mesh_outcome == "out_of_memory")
+    return finish(mesh_outcome, "the mesher " + meshed.describe() +
+                                    (mesh_outcome == "out_of_memory" ? " (limit " + std::to_string(p.memory_mb) + " MB)" : ""));
+  if (mesh_outcome == "write_failed")
+    return finish("error", "the mesher could not write its output: " + first_line(meshed.err));
   if (!file_exists(mesh)) return finish("error", "the mesher wrote no mesh (" + meshed.describe() + ")");
 
   // Counts, read back from the file the mesher wrote.
@@ -185,6 +218,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   const std::vector<std::string> vargv = {ctx.delpsc_binary, "verify", input, mesh, "--json", verify_json};
   const ChildResult verified = run_child(vargv, limits);
   rec["verify"] = step_record(verified, vargv);
+  if (json removed = remove_partial_outputs(dir); !removed.empty()) rec["verify"]["partial_outputs_removed"] = removed;
   json checks = json::object();
   if (json v = read_json_file(verify_json); !v.is_null() && v.contains("checks")) {
     for (const json& check : v["checks"]) {
@@ -231,7 +265,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   if (ctx.render) rec["pictures"] = render_pictures(mesh, dir, ctx, has_tets);
 
   const std::string verify_outcome = rec["verify"]["outcome"];
-  if (verify_outcome == "crash" || verify_outcome == "timeout")
+  if (verify_outcome == "crash" || verify_outcome == "timeout" || verify_outcome == "out_of_memory")
     return finish(verify_outcome, "the checker " + verified.describe());
   if (verify_outcome != "ok" && verify_outcome != "failed" && verify_outcome != "undecided")
     return finish("error", "the checker " + verified.describe() + ": " + verified.err.substr(0, 300));

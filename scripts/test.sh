@@ -1,9 +1,31 @@
 #!/usr/bin/env bash
 # README's test command: installs what is missing, builds, runs the whole suite.
 # Extra arguments go to ctest (e.g. -L unit, -LE slow).
+#
+# --sanitize: builds the whole suite with clang-14, AddressSanitizer and UBSan
+# (-DDELPSC_SANITIZE=ON, which also builds the libFuzzer harnesses of
+# tests/fuzz_readers) into build-asan/ and runs the unit and property labels
+# under it. Any sanitizer report (ASan, LeakSanitizer, UBSan) ends its test
+# with a failure. BUILD_DIR overrides the folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+sanitize=0
+if [ "${1:-}" = "--sanitize" ]; then
+  sanitize=1
+  shift
+fi
 bash scripts/setup.sh
-bash scripts/build.sh
-BUILD_DIR=${BUILD_DIR:-build}
-cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" "$@"
+if [ "$sanitize" = 0 ]; then
+  bash scripts/build.sh
+  BUILD_DIR=${BUILD_DIR:-build}
+  cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" "$@"
+  exit
+fi
+
+BUILD_DIR=${BUILD_DIR:-build-asan}
+bash scripts/build-sanitize.sh "$BUILD_DIR"
+source scripts/sanitizer/env.sh
+# The corpus, slow and slurm labels are wall-clock-heavy runs of the same code
+# the unit and property tests already reach; under the sanitizers they would
+# take hours on 2 cores.
+cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L 'unit|property' "$@"

@@ -17,7 +17,7 @@ function(delpsc_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(suite unit/psc unit/cli unit/peers unit/reports unit/verify unit/mesher unit/generators unit/certify property slurm)
+foreach(suite unit/psc unit/cli unit/peers unit/reports unit/verify unit/mesher unit/generators unit/certify property slurm fuzz_readers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
   endif()

@@ -207,7 +207,7 @@ void Oracle::judge_triangles() {
   for (const auto& [f, ve] : voronoi_edges) {
     ++out.delaunay_triangles;
     std::map<int, Meet> per_patch;
-    triangle_index.visit(ve.box, [&](int i) {
+    triangle_index.visit(ve.box, [&, &ve = ve](int i) {
       ++out.exact_tests;
       merge(per_patch, in.triangle_patch[i], segment_meets_piece(ve.p, ve.q, in.piece(i)));
     });
@@ -261,7 +261,7 @@ void Oracle::judge_edges() {
     ++out.delaunay_edges;
     std::optional<Piece> facet;
     std::map<int, Meet> per_curve;
-    segment_index.visit(facet_box(cells), [&](int i) {
+    segment_index.visit(facet_box(cells), [&, &e = e](int i) {
       ++out.exact_tests;
       if (!facet) facet = voronoi_facet(e);
       merge(per_curve, in.segments[i].curve, segment_meets_piece(in.segments[i].a, in.segments[i].b, *facet));

@@ -1,0 +1,38 @@
+# Reader harnesses (issue 15). fuzz_replay (every build) replays each harness's
+# seeds and kept findings as ctest tests fuzz_replay.NAME (label unit); in the
+# sanitizer tree built by clang (DELPSC_FUZZ) every harness is also a libFuzzer
+# executable fuzz_NAME, run by scripts/fuzz-readers.sh.
+add_library(delpsc_fuzz_readers STATIC harnesses.cpp)
+target_include_directories(delpsc_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(delpsc_fuzz_readers PUBLIC delpsc_psc)
+delpsc_warnings(delpsc_fuzz_readers)
+add_library(delpsc_fuzz_mesh_tiny STATIC mesh_tiny.cpp)
+target_include_directories(delpsc_fuzz_mesh_tiny PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(delpsc_fuzz_mesh_tiny PUBLIC delpsc_psc delpsc_fuzz delpsc_generators delpsc_mesher delpsc_verify)
+delpsc_warnings(delpsc_fuzz_mesh_tiny)
+
+add_executable(fuzz_replay replay_main.cpp registry.cpp)
+target_link_libraries(fuzz_replay PRIVATE delpsc_fuzz_readers delpsc_fuzz_mesh_tiny)
+delpsc_warnings(fuzz_replay)
+
+set(DELPSC_FUZZ_HARNESSES psc_json off obj stl_ascii stl_binary ply_ascii ply_binary medit vtu mesh_tiny)
+foreach(h ${DELPSC_FUZZ_HARNESSES})
+  set(inputs)
+  foreach(dir seeds findings)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${h})
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${h})
+    endif()
+  endforeach()
+  add_test(NAME fuzz_replay.${h} COMMAND fuzz_replay ${h} ${inputs})
+  set_tests_properties(fuzz_replay.${h} PROPERTIES LABELS "unit;fuzz_replay" TIMEOUT 300)
+  if(DELPSC_FUZZ)
+    add_executable(fuzz_${h} fuzz_main.cpp)
+    target_compile_definitions(fuzz_${h} PRIVATE DELPSC_HARNESS_FN=fuzz_${h})
+    if(h STREQUAL "mesh_tiny")
+      target_link_libraries(fuzz_${h} PRIVATE delpsc_fuzz_mesh_tiny)
+    else()
+      target_link_libraries(fuzz_${h} PRIVATE delpsc_fuzz_readers)
+    endif()
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()
