@@ -72,6 +72,8 @@ std::string temp_name(const char* tag) {
 
 }  // namespace
 
+bool memory_limit_binds_only_sanitized_children() { return kAsan; }
+
 std::string ChildResult::describe() const {
   std::ostringstream s;
   switch (outcome) {

@@ -34,6 +34,10 @@ struct ChildResult {
   std::string describe() const;
 };
 
+// True in an AddressSanitizer build, where ChildLimits::memory_mb binds only
+// sanitized children (tests of the limit on other programs skip then).
+bool memory_limit_binds_only_sanitized_children();
+
 // Runs argv[0] (searched on PATH) with argv, in `workdir` when not empty,
 // with standard input closed. Never throws for what the child does; throws
 // std::runtime_error only if fork itself fails.

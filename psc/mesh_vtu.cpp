@@ -14,7 +14,9 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -116,15 +118,26 @@ void write_vtu(const StratifiedMesh& mesh, const std::string& path) {
   trusted->InsertNextValue(mesh.labels_trusted ? 1 : 0);
   grid->GetFieldData()->AddArray(trusted);
 
+  // VTK writes into memory and we write the file: VTK 9.1's own file output
+  // frees an invalid pointer when the disk is full (vtkXMLUnstructuredGridWriter::
+  // DeletePositionArrays on its out-of-disk-space path: the mesher aborted with
+  // SIGABRT and left a partial file; found by tests/unit/reports/test_faults.cpp).
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   vtkNew<ErrorCatcher> errors;
   writer->AddObserver(vtkCommand::ErrorEvent, errors);
-  writer->SetFileName(path.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(grid);
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1 || errors->failed)
     throw InputError("output-writable", path, "cannot write " + path + (errors->message.empty() ? "" : ": " + errors->message));
+  const std::string text = writer->GetOutputString();
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw InputError("output-writable", path, "cannot open " + path + " for writing: " + std::strerror(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int error = errno;
+  if (std::fclose(f) != 0 || !written)
+    throw InputError("output-writable", path, "cannot write " + path + ": " + std::strerror(written ? errno : error));
 }
 
 StratifiedMesh read_vtu(const std::string& path) {

@@ -51,7 +51,7 @@ seed() {  # seed HARNESS: fills its corpus folder (libFuzzer keeps what it adds 
 
 run() {  # run HARNESS: one libFuzzer run, its log in $out/NAME/log
   local h=$1 max_len=8192 timeout=30
-  if [ "$h" = mesh_tiny ]; then max_len=64; timeout=120; fi
+  case $h in mesh_tiny) max_len=64 timeout=120 ;; vtu | medit) max_len=16384 ;; esac
   seed "$h"
   local status=0
   nice -n 10 "$BUILD_DIR/tests/fuzz_readers/fuzz_$h" -max_total_time="$seconds" -max_len=$max_len \

@@ -21,11 +21,12 @@ cd "$(dirname "$0")/.."
 #   chromium            the report page is checked in a headless browser
 #   libssl-dev          SHA-256 (OpenSSL's libcrypto) for the certificates of delpsc mesh --certify
 #   cmake g++ make      the build
+#   clang-14 libclang-rt-14-dev llvm-14  the sanitizer tree (ASan, UBSan, libFuzzer runtimes; llvm-symbolizer for traces)
 #   slurmctld slurmd slurm-client munge  a single-node Slurm for the sharded report's test (ctest -L slurm)
 PACKAGES=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libboost-dev libcgal-demo
   tetgen gmsh libvtk9-dev librapidcheck-dev libgtest-dev nlohmann-json3-dev libcli11-dev
   libphat-dev libgudhi-dev libeigen3-dev libtbb-dev libssl-dev xvfb xauth libgl1-mesa-dri chromium
-  slurmctld slurmd slurm-client munge)
+  slurmctld slurmd slurm-client munge clang-14 libclang-rt-14-dev llvm-14)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

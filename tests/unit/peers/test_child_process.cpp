@@ -31,6 +31,8 @@ TEST(ChildProcess, ACrashIsReportedWithItsSignal) {
 }
 
 TEST(ChildProcess, MemoryLimitStopsAGreedyChild) {
+  // awk is not sanitized: under ASan's limit it would grow without bound.
+  if (memory_limit_binds_only_sanitized_children()) GTEST_SKIP() << "ASan build: the limit binds sanitized children only";
   ChildLimits limits;
   limits.memory_mb = 64;
   // Python is not guaranteed; awk is. Building a huge string exceeds 64 MiB.
