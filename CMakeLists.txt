@@ -56,3 +56,10 @@ foreach(module harness psc verify mesher generators peers reports fuzz certify c
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Third-party header code the sanitizer tree leaves uninstrumented, per source
+# file that includes it (scripts/sanitizer/ignorelist.txt gives the reasons).
+if(DELPSC_FUZZ)
+  set_source_files_properties(verify/homology.cpp DIRECTORY verify PROPERTIES
+    COMPILE_OPTIONS "-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/scripts/sanitizer/ignorelist.txt")
+endif()
