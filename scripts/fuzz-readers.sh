@@ -25,7 +25,7 @@ seconds=$(awk -v m="$minutes" 'BEGIN { s = int(m * 60 + 0.5); if (s < 1 || m != 
   echo "fuzz-readers: MINUTES must be a positive number, got '$minutes'" >&2
   exit 2
 }
-all=(psc_json off obj stl_ascii stl_binary ply_ascii ply_binary medit vtu mesh_tiny)
+all=(psc_json off obj stl_ascii stl_binary ply_ascii ply_binary medit vtu msh mesh_tiny)
 harnesses=("$@")
 [ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
 BUILD_DIR=${BUILD_DIR:-build-asan}
@@ -51,7 +51,7 @@ seed() {  # seed HARNESS: fills its corpus folder (libFuzzer keeps what it adds 
 
 run() {  # run HARNESS: one libFuzzer run, its log in $out/NAME/log
   local h=$1 max_len=8192 timeout=30
-  case $h in mesh_tiny) max_len=64 timeout=120 ;; vtu | medit) max_len=16384 ;; esac
+  case $h in mesh_tiny) max_len=64 timeout=120 ;; vtu | medit | msh) max_len=16384 ;; esac
   seed "$h"
   local status=0
   nice -n 10 "$BUILD_DIR/tests/fuzz_readers/fuzz_$h" -max_total_time="$seconds" -max_len=$max_len \
@@ -76,8 +76,8 @@ found=0
 printf '%-11s %12s %8s %8s %8s %7s  %s\n' harness executions cov ft exec/s corpus result
 for h in "${harnesses[@]}"; do
   log="$out/$h/log"
-  runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | awk '{print $2}' | tail -1)
+  runs=$(awk '/^stat::number_of_executed_units:/ {n = $2} END {print n}' "$log")
+  rate=$(awk '/^stat::average_exec_per_sec:/ {n = $2} END {print n}' "$log")
   last=$(grep -E '^#[0-9]+' "$log" | grep 'cov:' | tail -1)
   cov=$(sed -n 's/.*cov: \([0-9]*\).*/\1/p' <<<"$last")
   ft=$(sed -n 's/.*ft: \([0-9]*\).*/\1/p' <<<"$last")

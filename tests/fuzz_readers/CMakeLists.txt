@@ -15,7 +15,7 @@ add_executable(fuzz_replay replay_main.cpp registry.cpp)
 target_link_libraries(fuzz_replay PRIVATE delpsc_fuzz_readers delpsc_fuzz_mesh_tiny)
 delpsc_warnings(fuzz_replay)
 
-set(DELPSC_FUZZ_HARNESSES psc_json off obj stl_ascii stl_binary ply_ascii ply_binary medit vtu mesh_tiny)
+set(DELPSC_FUZZ_HARNESSES psc_json off obj stl_ascii stl_binary ply_ascii ply_binary medit vtu msh mesh_tiny)
 foreach(h ${DELPSC_FUZZ_HARNESSES})
   set(inputs)
   foreach(dir seeds findings)

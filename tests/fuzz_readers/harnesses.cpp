@@ -77,5 +77,6 @@ void mesh_file(const char* ext, const std::uint8_t* data, std::size_t size) {
 }
 void fuzz_medit(const std::uint8_t* d, std::size_t n) { mesh_file(".mesh", d, n); }
 void fuzz_vtu(const std::uint8_t* d, std::size_t n) { mesh_file(".vtu", d, n); }
+void fuzz_msh(const std::uint8_t* d, std::size_t n) { mesh_file(".msh", d, n); }
 
 }  // namespace delpsc::fuzz_readers

@@ -25,7 +25,7 @@ struct HarnessInfo {
 };
 
 // Every harness, by name (psc_json, off, obj, stl_ascii, stl_binary, ply_ascii,
-// ply_binary, medit, vtu, mesh_tiny).
+// ply_binary, medit, vtu, msh, mesh_tiny).
 const std::vector<HarnessInfo>& harnesses();
 const HarnessInfo* find_harness(const std::string& name);
 
@@ -38,6 +38,7 @@ void fuzz_ply_ascii(const std::uint8_t* data, std::size_t size);
 void fuzz_ply_binary(const std::uint8_t* data, std::size_t size);
 void fuzz_medit(const std::uint8_t* data, std::size_t size);
 void fuzz_vtu(const std::uint8_t* data, std::size_t size);
+void fuzz_msh(const std::uint8_t* data, std::size_t size);  // Gmsh 2.2 and 4.1, ASCII and binary
 void fuzz_mesh_tiny(const std::uint8_t* data, std::size_t size);  // mesh_tiny.cpp
 
 // InputError is how a reader says no; it must also say something. Any other
