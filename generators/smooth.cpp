@@ -64,12 +64,18 @@ Psc make_torus(Rng& rng, const Params& p, const std::string& name) {
   const double j = p.num("jitter");
   const double big_r = p.num("major_radius") * (1 + j * rng.uniform(-1, 1));
   const double small_r = big_r * p.num("ratio") * (1 + j * rng.uniform(-1, 0));
-  const SurfaceMesh mesh =
-      torus_mesh(big_r, small_r, p.integer("nu"), p.integer("nv"), rng.uniform(0, 2 * kPi), rng.uniform(0, 2 * kPi));
+  // Draws in named steps: two draws as arguments of one call come in an order
+  // C++ leaves open (gcc takes the last first, clang the first: the clang
+  // sanitizer tree generated another torus). This is gcc's order, the fixtures'.
+  const double v_phase = rng.uniform(0, 2 * kPi);
+  const double u_phase = rng.uniform(0, 2 * kPi);
+  const SurfaceMesh mesh = torus_mesh(big_r, small_r, p.integer("nu"), p.integer("nv"), u_phase, v_phase);
   const bool solid = p.flag("solid");
   const int vol = solid ? b.volume("solid-torus", {1, 1, 0, 0}) : -1;
   b.patch(add_surface(b, mesh), -1, vol, {1, 2, 1}, 0);
-  b.transform(Rotation::random(rng), {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)});
+  const Point3 shift{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+  const Rotation rotation = Rotation::random(rng);
+  b.transform(rotation, shift);
   b.complex_betti(solid ? std::vector<int>{1, 1, 0, 0} : std::vector<int>{1, 2, 1, 0});
   return b.finish();
 }
