@@ -20,16 +20,14 @@
 
 #include "reports/report.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace delpsc {
 namespace {
 
 using nlohmann::json;
 
-std::string fresh_dir(const std::string& name) {
-  std::string templ = ::testing::TempDir() + "/" + name + "-XXXXXX";
-  return ::mkdtemp(templ.data());
-}
+using testing::fresh_dir;
 
 std::vector<std::string> files_in(const std::string& dir) {
   std::vector<std::string> names;

@@ -9,16 +9,14 @@
 #include "reports/history.h"
 #include "reports/history_page.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace delpsc {
 namespace {
 
 using nlohmann::json;
 
-std::string fresh_dir(const std::string& name) {
-  std::string templ = ::testing::TempDir() + "/" + name + "-XXXXXX";
-  return ::mkdtemp(templ.data());
-}
+using testing::fresh_dir;
 
 json run(const std::string& id, const std::string& verdict, double seconds, long points) {
   return {{"id", id}, {"verdict", verdict}, {"mesh", {{"seconds", seconds}}}, {"verify", {{"seconds", 1.0}}},

@@ -10,6 +10,7 @@
 #include "reports/html_report.h"
 #include "reports/report.h"
 #include "support/run_command.h"
+#include "support/temp_dir.h"
 
 namespace delpsc {
 namespace {
@@ -22,10 +23,7 @@ const json* find_case(const json& results, const std::string& id) {
   return nullptr;
 }
 
-std::string fresh_dir(const std::string& name) {
-  std::string templ = ::testing::TempDir() + "/" + name + "-XXXXXX";
-  return ::mkdtemp(templ.data());
-}
+using testing::fresh_dir;
 
 ReportOptions test_options(const std::string& out) {
   ReportOptions o;
