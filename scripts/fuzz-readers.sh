@@ -55,7 +55,7 @@ run() {  # run HARNESS: one libFuzzer run, its log in $out/NAME/log
   seed "$h"
   local status=0
   nice -n 10 "$BUILD_DIR/tests/fuzz_readers/fuzz_$h" -max_total_time="$seconds" -max_len=$max_len \
-    -timeout=$timeout -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/$h/findings/" \
+    -timeout=$timeout -report_slow_units=$timeout -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/$h/findings/" \
     "$out/$h/corpus" >"$out/$h/log" 2>&1 || status=$?
   echo "$status" >"$out/$h/status"
 }
@@ -83,7 +83,8 @@ for h in "${harnesses[@]}"; do
   ft=$(sed -n 's/.*ft: \([0-9]*\).*/\1/p' <<<"$last")
   files=$(find "$out/$h/corpus" -type f | wc -l)
   result=ok
-  if [ "$(cat "$out/$h/status")" != 0 ] || [ -n "$(ls -A "$out/$h/findings")" ]; then
+  # slow-unit-* files are libFuzzer's notes on slow inputs (under -timeout), not findings.
+  if [ "$(cat "$out/$h/status")" != 0 ] || [ -n "$(ls -A "$out/$h/findings" | grep -v '^slow-unit-')" ]; then
     result="FINDING: $(ls "$out/$h/findings" | head -3 | tr '\n' ' ')(see $log)"
     found=1
   fi
