@@ -2,6 +2,7 @@
 // test budgets, and asserting T1/T2 through mesh_checks.h.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -9,9 +10,19 @@
 
 #include "mesh_checks.h"
 #include "mesher/delpsc_mesher.h"
+#include "mesher/tet_quality.h"
 #include "psc/validate.h"
 
 namespace delpsc::testing {
+
+// The smallest dihedral angle of the mesh's tetrahedra, in degrees (180 without any).
+inline double min_dihedral(const StratifiedMesh& m) {
+  double best = 180;
+  for (const auto& t : m.tets)
+    best = std::min(best, mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]],
+                                                   m.points[t.v[3]]));
+  return best;
+}
 
 // The first ten failures, one a line, and how many there were.
 inline std::string join(const std::vector<std::string>& v) {

@@ -16,14 +16,6 @@
 namespace delpsc::testing {
 namespace {
 
-double min_dihedral(const StratifiedMesh& m) {
-  double best = 180;
-  for (const auto& t : m.tets)
-    best = std::min(best, mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]],
-                                                   m.points[t.v[3]]));
-  return best;
-}
-
 // Without exudation, so that only relocation differs.
 MeshResult mesh(const Psc& psc, bool relocate) {
   MeshParameters p;
