@@ -43,6 +43,17 @@ bool Mesher::holds(const SliverItem& item) const {
   return rt_.tds().cells().is_used(item.cell) && sorted_ids(item.cell) == item.ids;
 }
 
+void Mesher::consider_sliver(SliverQueue& queue, CH c) const {
+  if (rt_.is_infinite(c) || c->info().id < 0) return;
+  const double angle = cell_dihedral(c);
+  if (angle < queue.bound) queue.push({angle, sorted_ids(c), c});
+}
+
+long Mesher::fill_sliver_queue(SliverQueue& queue) const {
+  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider_sliver(queue, c);
+  return static_cast<long>(queue.size());
+}
+
 double Mesher::cell_dihedral(CH c) const {
   const auto p = [&](int i) { return records_[c->vertex(i)->info().id].p; };
   return min_dihedral_deg(p(0), p(1), p(2), p(3));
@@ -302,14 +313,9 @@ void Mesher::exude_slivers() {
       std::min(start + params_.budgets.exude_time_share * start, params_.budgets.time_limit_s);
   const double bound = params_.criteria.sliver_bound;
   label_cells();
-  SliverQueue queue;
-  auto consider = [&](CH c) {
-    if (rt_.is_infinite(c) || c->info().id < 0) return;
-    const double angle = cell_dihedral(c);
-    if (angle < bound) queue.push({angle, sorted_ids(c), c});
-  };
-  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
-  if (result_.stats.seconds_exude == 0) result_.stats.exude_slivers = static_cast<long>(queue.size());  // the first pass's
+  SliverQueue queue(bound);
+  const long slivers = fill_sliver_queue(queue);
+  if (result_.stats.seconds_exude == 0) result_.stats.exude_slivers = slivers;  // the first pass's
   std::vector<unsigned char> pumps(records_.size(), 0);
   long steps = 0;
   while (!queue.empty()) {
@@ -328,7 +334,7 @@ void Mesher::exude_slivers() {
     pump(move.v, move.radius, zone_);
     ++pumps[move.v];
     ++result_.stats.exude_pumps;
-    for (CH s : star_) consider(s);
+    for (CH s : star_) consider_sliver(queue, s);
   }
   label_cells();  // as label_star() left them, unless a label was wrong
   long below = 0;

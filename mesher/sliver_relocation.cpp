@@ -160,14 +160,9 @@ void Mesher::relocate_slivers() {
   const double start = seconds();
   const double bound = params_.criteria.sliver_bound;
   label_cells();
-  SliverQueue queue;
-  auto consider = [&](CH c) {
-    if (rt_.is_infinite(c) || c->info().id < 0) return;
-    const double angle = cell_dihedral(c);
-    if (angle < bound) queue.push({angle, sorted_ids(c), c});
-  };
-  for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
-  if (result_.stats.seconds_relocate == 0) result_.stats.relocate_slivers = static_cast<long>(queue.size());  // the first pass's
+  SliverQueue queue(bound);
+  const long slivers = fill_sliver_queue(queue);
+  if (result_.stats.seconds_relocate == 0) result_.stats.relocate_slivers = slivers;  // the first pass's
   std::vector<MoveBudget> budget(records_.size());
   std::vector<CH> changed;
   while (!queue.empty() && !out_of_budget()) {
@@ -175,12 +170,12 @@ void Mesher::relocate_slivers() {
     queue.pop();
     if (!holds(item) || item.cell->info().id < 0) continue;
     if (cell_dihedral(item.cell) != item.angle) {
-      consider(item.cell);
+      consider_sliver(queue, item.cell);
       continue;
     }
     relocate_sliver(item, budget, changed);
     for (CH c : changed)
-      if (rt_.tds().cells().is_used(c)) consider(c);
+      if (rt_.tds().cells().is_used(c)) consider_sliver(queue, c);
   }
   result_.stats.seconds_relocate += seconds() - start;
 }

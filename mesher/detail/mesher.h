@@ -182,6 +182,10 @@ class Mesher {
   // --- sliver exudation (sliver_exudation.cpp)
   std::array<int, 4> sorted_ids(CH c) const;
   bool holds(const SliverItem& item) const;  // the item's cell is still its tetrahedron
+  // Queues c when it is a labelled finite cell below the queue's bound;
+  // fill_sliver_queue() offers every finite cell and returns the count.
+  void consider_sliver(SliverQueue& queue, CH c) const;
+  long fill_sliver_queue(SliverQueue& queue) const;
   struct PumpZone {
     std::vector<CH> cells;        // in conflict with the pumped point: v's star and more
     std::vector<Facet> boundary;  // the zone's boundary facets, seen from inside

@@ -26,6 +26,10 @@ struct WorstFirst {
   }
 };
 
-using SliverQueue = std::priority_queue<SliverItem, std::vector<SliverItem>, WorstFirst>;
+// Mesher::consider_sliver() pushes a labelled cell below `bound`.
+struct SliverQueue : std::priority_queue<SliverItem, std::vector<SliverItem>, WorstFirst> {
+  explicit SliverQueue(double bound) : bound(bound) {}
+  double bound;
+};
 
 }  // namespace delpsc::mesher
