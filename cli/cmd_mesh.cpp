@@ -28,6 +28,7 @@ struct MeshArgs {
   bool quiet = false;
   bool no_exude = false;
   bool no_relocate = false;
+  bool no_steiner = false;
   bool certify = false;
   int max_refinements = 3;
   MeshParameters params;
@@ -51,6 +52,7 @@ nlohmann::json parameters_json(const MeshArgs& args, const MeshParameters& param
   nlohmann::json j = {{"rho", params.criteria.rho},
                       {"sliver_bound", params.criteria.sliver_bound},
                       {"relocate", params.relocate},
+                      {"steiner", params.steiner},
                       {"exude", params.exude},
                       {"exude_share", params.budgets.exude_time_share},
                       {"surface_only", params.surface_only},
@@ -102,6 +104,7 @@ int run_mesh(MeshArgs& args) {
   if (args.lambda > 0) params.criteria.lambda = args.lambda;
   params.exude = !args.no_exude;
   params.relocate = !args.no_relocate;
+  params.steiner = !args.no_steiner;
   const double lambda = params.criteria.lambda > 0 ? params.criteria.lambda
                                                    : params.criteria.lambda_rel * bounding_box(psc.vertices).diagonal();
   if (args.certify) return run_certified_mesh(args, psc, params);
@@ -162,6 +165,7 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 35.0));
   sub->add_flag("--no-relocate", args->no_relocate, "no relocation of the volume points of slivers");
+  sub->add_flag("--no-steiner", args->no_steiner, "no Steiner volume points in the slivers left");
   sub->add_flag("--no-exude", args->no_exude, "no sliver exudation");
   sub->add_option("--exude-share", args->params.budgets.exude_time_share,
                   "sliver exudation stops after this share of the time spent before it")

@@ -9,6 +9,7 @@ add_library(delpsc_mesher
   surface_slivers.cpp
   move_point.cpp
   sliver_relocation.cpp
+  sliver_steiner.cpp
   sliver_exudation.cpp
   output.cpp
   protection.cpp

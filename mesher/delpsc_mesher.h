@@ -69,6 +69,9 @@ struct MeshParameters {
   bool relocate = true;
   // Sliver exudation (weight pumping that keeps the restricted facets).
   bool exude = true;
+  // Steiner volume points in the slivers relocation and exudation leave
+  // (insertions that keep the restricted facets), then exudation again.
+  bool steiner = true;
   // Optional progress callback (called from the meshing thread).
   std::function<void(const MeshProgress&)> progress;
 };
@@ -91,6 +94,11 @@ struct MeshStats {
   long relocate_moves = 0;     // volume points moved (moves kept)
   long relocate_rejected = 0;  // moves undone: a restricted facet would change
   long relocate_worse = 0;     // moves undone: the local minimum would not rise
+  long steiner_slivers = 0;    // tets below the sliver bound when Steiner points began
+  long steiner_points = 0;     // volume points inserted in slivers
+  long steiner_rejected = 0;   // candidates refused: a restricted facet would change
+  long steiner_worse = 0;      // candidates refused: the local minimum would not rise
+  long steiner_surface_changes = 0;  // insertions that changed a restricted facet after all (a bug if not 0)
   long exude_slivers = 0;      // tets below the sliver bound when exudation began
   long exude_remaining = 0;    // and when it ended
   long exude_pumps = 0;        // weights pumped (moves made)
@@ -101,7 +109,8 @@ struct MeshStats {
   long surface_sliver_rounds = 0;  // rounds of that (each followed by Mesh2Complex and Mesh3Complex)
   // seconds_setup: incidences and the AABB trees of the input.
   double seconds_setup = 0, seconds_protection = 0, seconds_surface = 0, seconds_volume = 0,
-         seconds_surface_slivers = 0, seconds_relocate = 0, seconds_exude = 0, seconds_output = 0;
+         seconds_surface_slivers = 0, seconds_relocate = 0, seconds_steiner = 0, seconds_exude = 0,
+         seconds_output = 0;
 };
 
 struct MeshResult {

@@ -159,6 +159,13 @@ MeshResult Mesher::run() {
     if (stats.relocate_moves == moves) break;  // nothing moved: exudation would find what it left
     if (ok && params_.exude) exude_slivers();
   }
+  // Steiner points where nothing could move; exudation then pumps them.
+  if (slivers && ok && params_.steiner && params_.criteria.sliver_bound > 0) {
+    const long points = stats.steiner_points;
+    insert_steiner_points();
+    ok = budget_message_.empty();
+    if (ok && params_.exude && stats.steiner_points > points) exude_slivers();
+  }
   lap();
   phase_ = "output";
   if (!params_.surface_only && !ok) label_cells();

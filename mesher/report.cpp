@@ -48,6 +48,7 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"surface_only", params.surface_only},
         {"relocate", params.relocate},
         {"exude", params.exude},
+        {"steiner", params.steiner},
         {"sliver_bound_deg", params.criteria.sliver_bound},
         {"facet_angle_deg", params.criteria.facet_angle},
         {"exude_time_share", params.budgets.exude_time_share},
@@ -83,6 +84,12 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"moves", s.relocate_moves},
         {"rejected", s.relocate_rejected},
         {"worse", s.relocate_worse}}},
+      {"steiner",
+       {{"slivers", s.steiner_slivers},
+        {"points", s.steiner_points},
+        {"rejected", s.steiner_rejected},
+        {"worse", s.steiner_worse},
+        {"surface_changes", s.steiner_surface_changes}}},
       {"exudation",
        {{"slivers", s.exude_slivers},
         {"remaining", s.exude_remaining},
@@ -99,10 +106,11 @@ nlohmann::json mesh_report_json(const Psc& psc, const MeshParameters& params, co
         {"volume", s.seconds_volume},
         {"surface_slivers", s.seconds_surface_slivers},
         {"relocate", s.seconds_relocate},
+        {"steiner", s.seconds_steiner},
         {"exude", s.seconds_exude},
         {"output", s.seconds_output},
         {"total", s.seconds_setup + s.seconds_protection + s.seconds_surface + s.seconds_volume + s.seconds_surface_slivers +
-                       s.seconds_relocate + s.seconds_exude + s.seconds_output}}},
+                       s.seconds_relocate + s.seconds_steiner + s.seconds_exude + s.seconds_output}}},
       {"peak_memory_mib", peak_memory_mib()}};
 }
 

@@ -109,6 +109,12 @@ double Mesher::pumped_quality(int v, const WP& wp, PumpZone& zone) {
   zone.boundary.clear();
   const VH vh = records_[v].vh;
   rt_.find_conflicts(wp, vh->cell(), std::back_inserter(zone.boundary), std::back_inserter(zone.cells));
+  return zone_quality(records_[v].p, vh, zone);
+}
+
+// The rest of pumped_quality() for a point at x whose conflict zone is
+// found (`moved`: its vertex when in the triangulation, else null).
+double Mesher::zone_quality(const Point3& x, VH moved, PumpZone& zone) const {
   std::vector<VH>& kept = zone.kept;
   kept.clear();
   for (const Facet& f : zone.boundary)
@@ -120,11 +126,10 @@ double Mesher::pumped_quality(int v, const WP& wp, PumpZone& zone) {
   for (CH c : zone.cells) {
     if (rt_.is_infinite(c)) return -1;
     for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) != vh && !std::binary_search(kept.begin(), kept.end(), c->vertex(i))) return -1;
+      if (c->vertex(i) != moved && !std::binary_search(kept.begin(), kept.end(), c->vertex(i))) return -1;
     if (c->info().id >= 0) zone.old_quality = std::min(zone.old_quality, cell_dihedral(c));
   }
   double quality = 180;
-  const Point3& x = records_[v].p;
   for (const Facet& f : zone.boundary) {
     if (f.first->info().id < 0) continue;  // the new cell's label: its old neighbour's, a guess
     const auto p = [&](int j) { return records_[f.first->vertex((f.second + j) & 3)->info().id].p; };

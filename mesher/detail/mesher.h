@@ -6,6 +6,7 @@
 //   mesh3.cpp               Mesh3Complex (labels, orthocenters of skinny tets)
 //   surface_slivers.cpp     surface points that unfold slivers flat on the surface
 //   sliver_relocation.cpp   moves of volume points that keep the restricted facets
+//   sliver_steiner.cpp      volume points inserted in slivers, keeping the restricted facets
 //   sliver_exudation.cpp    weight pumping that keeps the restricted facets
 //   output.cpp              the stratified mesh
 //   mesher.cpp              construction, budgets and the pipeline (run)
@@ -179,6 +180,12 @@ class Mesher {
   void mark_kept_facets(const std::vector<CH>& cells, const OldFacets& saved);
   void restore_facets(const std::vector<CH>& cells, OldFacets& saved, OldFacets& taken);
 
+  // --- Steiner volume points in slivers (sliver_steiner.cpp)
+  void insert_steiner_points();
+  bool steiner_for(const SliverItem& item);
+  std::vector<Point3> steiner_candidates(CH c) const;
+  bool steiner_allowed(const Point3& x, int volume, CH hint);
+
   // --- sliver exudation (sliver_exudation.cpp)
   std::array<int, 4> sorted_ids(CH c) const;
   bool holds(const SliverItem& item) const;  // the item's cell is still its tetrahedron
@@ -204,6 +211,7 @@ class Mesher {
   double pumping_radius_bound(int v);
   double clearance_from_balls(const Point3& x) const;
   double pumped_quality(int v, const WP& wp, PumpZone& zone);
+  double zone_quality(const Point3& x, VH moved, PumpZone& zone) const;
   void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
   bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
   std::vector<double> pump_radii(int v, double r0, double rmax);

@@ -29,3 +29,6 @@ delpsc_add_gtest(test_mesh_quality LABELS unit
 delpsc_add_gtest(test_sliver_relocation LABELS unit
   SOURCES test_sliver_relocation.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_verify)
+delpsc_add_gtest(test_sliver_steiner LABELS unit
+  SOURCES test_sliver_steiner.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_verify delpsc_generators)
