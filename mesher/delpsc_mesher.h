@@ -92,8 +92,11 @@ struct MeshStats {
   long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
   long relocate_slivers = 0;   // tets below the sliver bound when relocation began
   long relocate_moves = 0;     // volume points moved (moves kept)
-  long relocate_rejected = 0;  // moves undone: a restricted facet would change
+  long relocate_in_place = 0;  // moves judged without moving (v's star stays), kept or refused
+  long relocate_rejected = 0;  // moves undone or refused: a restricted facet would change
   long relocate_worse = 0;     // moves undone: the local minimum would not rise
+  long relocate_guessed_worse = 0;  // moves not tried: the local triangulation said it would not rise
+  long relocate_surface_changes = 0;  // in-place moves that changed a restricted facet after all (a bug if not 0)
   long steiner_slivers = 0;    // tets below the sliver bound when Steiner points began
   long steiner_points = 0;     // volume points inserted in slivers
   long steiner_rejected = 0;   // candidates refused: a restricted facet would change

@@ -11,6 +11,9 @@
 // rule for volume points) and never out of their volume; their cells then
 // never meet a curve (D1 lies in the balls, where some ball's power is
 // negative and theirs is not). The work is bounded by counts, not by time.
+// Most tries used to be undone: a move that changes no cell (v's star stays
+// regular) is now judged exactly before it is made, and one that changes
+// cells is first judged on a local regular triangulation around v.
 #include <algorithm>
 #include <cmath>
 
@@ -30,6 +33,38 @@ constexpr size_t kTries = 4;
 // of that face, and towards the ideal apex, as fractions of the way.
 constexpr double kNormalSteps[] = {0.05, 0.1, 0.2, 0.3};
 constexpr double kApexSteps[] = {0.15, 0.3, 0.5};
+
+using LocalRT = CGAL::Regular_triangulation_3<Traits>;
+
+// The smallest dihedral angle of x's cells in the regular triangulation of
+// the vertices of v's star and of the cells around it, v at x: the move's
+// quality when no farther vertex matters (a guess, cheaper than the move
+// and its undo); -1 when x's cells reach that set's hull (no guess).
+double local_quality(const RT& rt, VH vh, const std::vector<CH>& star, const Point3& x) {
+  std::vector<std::pair<int, VH>> near;
+  for (CH c : star)
+    for (int i = 0; i < 4; ++i) {
+      const CH n = c->neighbor(i);
+      for (int j = 0; j < 4; ++j) {
+        const VH u = n->vertex(j);
+        if (u != vh && !rt.is_infinite(u)) near.emplace_back(u->info().id, u);
+      }
+    }
+  std::sort(near.begin(), near.end());  // by id: a fixed insertion order
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  LocalRT local;
+  for (const auto& [id, u] : near) local.insert(u->point());
+  const LocalRT::Vertex_handle xh = local.insert(WP(to_cgal(x), 0.0));
+  std::vector<LocalRT::Cell_handle> cells;
+  local.incident_cells(xh, std::back_inserter(cells));
+  double q = 180;
+  for (LocalRT::Cell_handle c : cells) {
+    if (local.is_infinite(c)) return -1;
+    const auto p = [&](int i) { return from_cgal(c->vertex(i)->point().point()); };
+    q = std::min(q, min_dihedral_deg(p(0), p(1), p(2), p(3)));
+  }
+  return q;
+}
 
 using V3d = std::array<double, 3>;
 V3d sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -112,6 +147,51 @@ double Mesher::star_quality_at(int v, const Point3& x) const {
   return q;
 }
 
+bool Mesher::star_stays(int v, const Point3& x) {
+  const VH vh = records_[v].vh;
+  const WP from = vh->point();
+  vh->set_point(WP(to_cgal(x), 0.0));  // for CGAL's predicates; put back below
+  bool stays = true;
+  const auto orientation = rt_.geom_traits().orientation_3_object();
+  for (CH c : star_) {
+    if (rt_.is_infinite(c)) { stays = false; break; }
+    if (orientation(c->vertex(0)->point().point(), c->vertex(1)->point().point(), c->vertex(2)->point().point(),
+                    c->vertex(3)->point().point()) != CGAL::POSITIVE) { stays = false; break; }
+    for (int i = 0; i < 4 && stays; ++i) {
+      const CH n = c->neighbor(i);
+      const VH w = n->vertex(n->index(c));
+      // The same symbolic perturbation as CGAL's insertions: the regular
+      // triangulation it would build is this one.
+      stays = !rt_.is_infinite(w) && rt_.side_of_power_sphere(c, w->point(), true) == CGAL::ON_UNBOUNDED_SIDE;
+    }
+    if (!stays) break;
+  }
+  vh->set_point(from);
+  return stays;
+}
+
+// A move that changes no cell: its quality is star_quality_at()'s and its
+// restricted facets are judged on the moved star (pump_keeps_surface()
+// with the star as the zone), so it is made only when kept.
+bool Mesher::move_in_place(int v, const Point3& x) {
+  PumpZone& zone = zone_;
+  zone.cells = star_;
+  zone.boundary.clear();
+  const VH vh = records_[v].vh;
+  for (CH c : star_) zone.boundary.emplace_back(c, c->index(vh));
+  const WP wp(to_cgal(x), 0.0);
+  if (!pump_keeps_surface(v, wp, zone)) return false;
+  OldFacets& old = old_;
+  old.clear();
+  for (CH c : star_) take_restricted(c, old);
+  vh->set_point(wp);
+  records_[v].p = x;
+  for (CH c : star_) c->info().has_ortho = false;
+  store_cells_facets(star_, old);
+  if (surface_changed_ || !gone(old).empty()) ++result_.stats.relocate_surface_changes;  // never, pump_keeps_surface() said so
+  return true;
+}
+
 // The best allowed move of a vertex of the sliver, the best-looking
 // candidates tried first; false when none raised the local minimum with the
 // surface kept (each refused move undone).
@@ -135,8 +215,30 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
   for (const Relocation& c : candidates) {
     if (tried == kTries) break;
     if (budget[c.v].tries >= kMaxTriesPerPoint || !may_move_to(c.v, c.x)) continue;
+    star_.clear();
+    rt_.incident_cells(records_[c.v].vh, std::back_inserter(star_));
+    const bool stays = star_stays(c.v, c.x);
+    if (!stays) {
+      // The cells change: the star's guess is off. A local guess first.
+      const double guess = local_quality(rt_, records_[c.v].vh, star_, c.x);
+      if (guess >= 0 && !(guess > labelled_quality(star_))) {
+        ++stats.relocate_guessed_worse;
+        continue;
+      }
+    }
     ++tried;
     ++budget[c.v].tries;
+    if (stays) {
+      ++stats.relocate_in_place;
+      if (!move_in_place(c.v, c.x)) {
+        ++stats.relocate_rejected;
+        continue;
+      }
+      ++budget[c.v].moves;
+      ++stats.relocate_moves;
+      changed.insert(changed.end(), star_.begin(), star_.end());
+      return true;
+    }
     const Point3 from = records_[c.v].p;
     const MoveOutcome m = try_move(c.v, c.x, old_);
     if (m.better()) {

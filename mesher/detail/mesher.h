@@ -172,6 +172,11 @@ class Mesher {
   std::vector<Point3> relocation_candidates(int v, const std::array<int, 4>& ids) const;
   double labelled_quality(const std::vector<CH>& cells) const;
   double star_quality_at(int v, const Point3& x) const;  // star_: v's cells
+  // Whether v's star, with v at x, is still the regular triangulation (no
+  // cell turns over, every facet locally regular): the move then changes
+  // no cell, and move_in_place() judges it exactly before making it.
+  bool star_stays(int v, const Point3& x);  // star_: v's cells
+  bool move_in_place(int v, const Point3& x);
   // move_point.cpp: a move, and its undo (the same cells come back, and
   // their restricted facets from `saved` unless the move stored new ones).
   MoveOutcome try_move(int v, const Point3& x, OldFacets& saved);

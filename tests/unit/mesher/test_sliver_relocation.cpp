@@ -34,6 +34,11 @@ TEST(SliverRelocation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
   ASSERT_EQ(moved.status, MeshStatus::Ok) << moved.message;
   EXPECT_GT(moved.stats.relocate_moves, 0);
   EXPECT_GT(moved.stats.relocate_rejected + moved.stats.relocate_worse, 0);  // undos happened
+  // Moves that change no cell are judged without moving, most others that
+  // would not help are told apart by the local triangulation before moving.
+  EXPECT_GT(moved.stats.relocate_in_place, 0);
+  EXPECT_GT(moved.stats.relocate_guessed_worse, moved.stats.relocate_worse);
+  EXPECT_EQ(moved.stats.relocate_surface_changes, 0);
   // The same points but volume points, in the same numbering, and the same surface.
   ASSERT_EQ(plain.mesh.points.size(), moved.mesh.points.size());
   long volume_moved = 0;
