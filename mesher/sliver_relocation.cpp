@@ -218,8 +218,10 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
     star_.clear();
     rt_.incident_cells(records_[c.v].vh, std::back_inserter(star_));
     const bool stays = star_stays(c.v, c.x);
-    if (!stays) {
-      // The cells change: the star's guess is off. A local guess first.
+    // The cells change: the star's guess is off. A local guess first, for
+    // a star inside its volume (the local cells have no labels).
+    const bool inside = std::all_of(star_.begin(), star_.end(), [](CH s) { return s->info().id >= 0; });
+    if (!stays && inside) {
       const double guess = local_quality(rt_, records_[c.v].vh, star_, c.x);
       if (guess >= 0 && !(guess > labelled_quality(star_))) {
         ++stats.relocate_guessed_worse;

@@ -51,7 +51,8 @@ TEST(MeshCommand, MeshesACubeTwiceIdentically) {
     ASSERT_TRUE(sec.contains("setup"));
     EXPECT_GT(sec["setup"].get<double>(), 0);
     double sum = 0;
-    for (const char* phase : {"setup", "protection", "surface", "volume", "surface_slivers", "relocate", "exude", "output"}) sum += sec[phase].get<double>();
+    for (const char* phase : {"setup", "protection", "surface", "volume", "surface_slivers", "relocate", "steiner", "exude", "output"})
+      sum += sec[phase].get<double>();
     EXPECT_NEAR(sec["total"].get<double>(), sum, 1e-9);
     // The peak before meshing, for the bench's memory without the start-up.
     ASSERT_TRUE(j.contains("peak_rss_start_kb"));

@@ -54,9 +54,10 @@ TEST(MeshQuality, RadiusEdgeBoundedAwayFromProtectingBalls) {
   for (const Psc& psc : {torus(), unit_cube()}) {
     MeshParameters p;
     p.criteria.lambda_rel = 0.05;
-    // Pumped weights and moved points move orthocenters: the bound is Mesh3Complex's.
+    // Pumped weights, moved and Steiner points move orthocenters: the bound is Mesh3Complex's.
     p.exude = false;
     p.relocate = false;
+    p.steiner = false;
     const MeshResult r = mesh_psc(psc, p);
     ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
     const StratifiedMesh& m = r.mesh;

@@ -21,6 +21,7 @@ MeshResult mesh(const Psc& psc, bool exude) {
   p.criteria.lambda_rel = 0.03;
   p.exude = exude;
   p.relocate = false;  // exudation alone
+  p.steiner = false;
   return mesh_psc(psc, p);
 }
 

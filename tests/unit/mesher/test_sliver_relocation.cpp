@@ -16,12 +16,29 @@
 namespace delpsc::testing {
 namespace {
 
-// Without exudation, so that only relocation differs.
+double min_dihedral_with_volume_point(const StratifiedMesh& m) {
+  double best = 180;
+  for (const auto& t : m.tets)
+    if (std::any_of(t.v.begin(), t.v.end(), [&](int v) { return m.point_dimension[v] == 3; }))
+      best = std::min(best, mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]],
+                                                     m.points[t.v[3]]));
+  return best;
+}
+
+long below(const StratifiedMesh& m, double deg) {
+  long n = 0;
+  for (const auto& t : m.tets)
+    n += mesher::min_dihedral_deg(m.points[t.v[0]], m.points[t.v[1]], m.points[t.v[2]], m.points[t.v[3]]) < deg;
+  return n;
+}
+
+// Without exudation and Steiner points, so that only relocation differs.
 MeshResult mesh(const Psc& psc, bool relocate) {
   MeshParameters p;
   p.criteria.lambda_rel = 0.03;
   p.exude = false;
   p.relocate = relocate;
+  p.steiner = false;
   return mesh_psc(psc, p);
 }
 
@@ -53,7 +70,11 @@ TEST(SliverRelocation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
     EXPECT_EQ(plain.mesh.triangles[i].v, moved.mesh.triangles[i].v) << i;
     EXPECT_EQ(plain.mesh.triangles[i].patch, moved.mesh.triangles[i].patch) << i;
   }
-  EXPECT_GT(min_dihedral(moved.mesh), min_dihedral(plain.mesh));
+  // What relocation can reach: tetrahedra with a volume point (the worst
+  // one, four surface samples, goes only when a neighbour's move happens
+  // to take it along).
+  EXPECT_GT(min_dihedral_with_volume_point(moved.mesh), min_dihedral_with_volume_point(plain.mesh));
+  EXPECT_LT(below(moved.mesh, 5), below(plain.mesh, 5));
   VerifyOptions o;
   o.checks = {"vertices", "tbp", "topology"};
   const VerifyReport r = verify_mesh(psc, moved.mesh, o);
