@@ -22,6 +22,7 @@ json judged(const json& check) {
 
 json attempt_json(const CertifyAttempt& a) {
   return {{"lambda", a.lambda},
+          {"zones", a.zones},
           {"vertices", a.vertices},
           {"mesh_status", a.mesh_status},
           {"verdict", a.verdict},
@@ -52,6 +53,8 @@ json make_certificate(const std::string& input_path, const std::string& mesh_pat
   }
   json attempts = json::array();
   for (const CertifyAttempt& a : result.attempts) attempts.push_back(attempt_json(a));
+  json zones = json::array();
+  for (const SizeZone& z : result.zones) zones.push_back({{"centre", z.centre}, {"radius", z.radius}, {"lambda", z.lambda}});
   return {{"format", kCertificateFormat},
           {"version", 1},
           {"delpsc", delpsc_version()},
@@ -62,6 +65,7 @@ json make_certificate(const std::string& input_path, const std::string& mesh_pat
           {"parameters", parameters},
           {"lambda", result.attempts.empty() ? 0.0 : result.attempts.back().lambda},
           {"refinements", result.attempts.empty() ? 0 : static_cast<int>(result.attempts.size()) - 1},
+          {"zones", zones},
           {"attempts", attempts},
           {"checks", checks},
           {"message", result.message}};

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "certify/local_refinement.h"
 #include "psc/mesh_io.h"
 
 namespace delpsc {
@@ -22,13 +23,16 @@ std::string finding_line(const CheckResult& check, const Finding& f) {
   return line;
 }
 
-// One round: mesh at lambda, write, read back, judge.
+// One round: mesh at lambda with the zones, write, read back (into
+// `judged`), judge.
 CertifyAttempt attempt(const Psc& psc, const std::string& output, const CertifyOptions& options, double lambda,
-                       CertifyResult& result) {
+                       const std::vector<SizeZone>& zones, CertifyResult& result, StratifiedMesh& judged) {
   CertifyAttempt a;
   a.lambda = lambda;
+  a.zones = static_cast<int>(zones.size());
   MeshParameters params = options.params;
   params.criteria.lambda = lambda;
+  params.criteria.zones = zones;
   auto start = std::chrono::steady_clock::now();
   result.mesh = mesh_psc(psc, params);
   a.mesh_seconds = seconds_since(start);
@@ -42,7 +46,8 @@ CertifyAttempt attempt(const Psc& psc, const std::string& output, const CertifyO
     return a;
   }
   start = std::chrono::steady_clock::now();
-  result.report = verify_mesh(psc, read_mesh(output), options.verify);
+  judged = read_mesh(output);
+  result.report = verify_mesh(psc, judged, options.verify);
   a.verify_seconds = seconds_since(start);
   a.verdict = check_status_name(result.report.verdict());
   a.failing = failing_lines(result.report);
@@ -65,12 +70,17 @@ std::vector<std::string> failing_lines(const VerifyReport& report, int per_check
   return lines;
 }
 
+const char* refinement_name(Refinement r) { return r == Refinement::Local ? "local" : "halve"; }
+
 CertifyResult certify_mesh(const Psc& psc, const std::string& output, const CertifyOptions& options) {
   CertifyResult result;
   const MeshCriteria& c = options.params.criteria;
   double lambda = c.lambda > 0 ? c.lambda : c.lambda_rel * bounding_box(psc.vertices).diagonal();
-  for (int round = 0; round <= options.max_refinements; ++round, lambda /= 2) {
-    result.attempts.push_back(attempt(psc, output, options, lambda, result));
+  std::vector<SizeZone> zones = c.zones;
+  for (int round = 0; round <= options.max_refinements; ++round) {
+    StratifiedMesh judged;
+    result.attempts.push_back(attempt(psc, output, options, lambda, zones, result, judged));
+    result.zones = zones;
     const CertifyAttempt& a = result.attempts.back();
     if (options.on_attempt) options.on_attempt(a);
     if (a.verdict == "pass") {
@@ -79,6 +89,10 @@ CertifyResult certify_mesh(const Psc& psc, const std::string& output, const Cert
     }
     // A budget that ran out at this lambda runs out sooner at half of it.
     if (a.mesh_status != "ok") break;
+    std::vector<SizeZone> more;
+    if (options.refinement == Refinement::Local) more = zones_around_failures(psc, result.report, judged, lambda, zones);
+    if (more.empty()) lambda /= 2;
+    zones.insert(zones.end(), more.begin(), more.end());
   }
   const CertifyAttempt& last = result.attempts.back();
   result.message = "not certified after " + std::to_string(result.attempts.size()) + " attempt(s), the last at lambda " +

@@ -31,6 +31,7 @@ struct MeshArgs {
   bool no_steiner = false;
   bool certify = false;
   int max_refinements = 3;
+  std::string refine = "local";
   MeshParameters params;
   ImportOptions import;
 };
@@ -59,22 +60,26 @@ nlohmann::json parameters_json(const MeshArgs& args, const MeshParameters& param
                       {"angle", args.import.angle_deg},
                       {"max_vertices", params.budgets.max_vertices},
                       {"time_limit", params.budgets.time_limit_s},
-                      {"max_refinements", args.max_refinements}};
+                      {"max_refinements", args.max_refinements},
+                      {"refinement", args.refine}};
   if (params.criteria.lambda > 0) j["lambda"] = params.criteria.lambda;
   else j["lambda_rel"] = params.criteria.lambda_rel;
   return j;
 }
 
-// --certify: mesh, judge the written mesh, halve lambda until certified or
-// out of refinements; OUT.certificate.json says what was reached.
+// --certify: mesh, judge the written mesh, refine (around the failures or
+// everywhere) until certified or out of refinements; OUT.certificate.json
+// says what was reached.
 int run_certified_mesh(const MeshArgs& args, const Psc& psc, const MeshParameters& params) {
   CertifyOptions options;
   options.params = params;
   options.params.progress = nullptr;
   options.max_refinements = args.max_refinements;
+  options.refinement = args.refine == "halve" ? Refinement::Halve : Refinement::Local;
   options.on_attempt = [&args](const CertifyAttempt& a) {
     if (args.quiet) return;
-    std::cerr << "certify: lambda " << a.lambda << ": " << a.vertices << " vertices, " << a.verdict << " ("
+    std::cerr << "certify: lambda " << a.lambda << ", " << a.zones << " zones: " << a.vertices << " vertices, "
+              << a.verdict << " ("
               << a.mesh_seconds << " s meshing, " << a.verify_seconds << " s judging)\n";
   };
   const CertifyResult result = certify_mesh(psc, args.output, options);
@@ -182,11 +187,16 @@ void add_mesh_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(0.0, 180.0));
   sub->add_option("--report", args->report, "write the JSON run report here");
   auto* certify = sub->add_flag("--certify", args->certify,
-                                "judge the mesh with every check and halve lambda until it is certified; writes "
+                                "judge the mesh with every check and refine until it is certified; writes "
                                 "OUT.certificate.json (exit 1 when not certified within --max-refinements)");
-  sub->add_option("--max-refinements", args->max_refinements, "with --certify: halvings of lambda at most")
+  sub->add_option("--max-refinements", args->max_refinements, "with --certify: refinement rounds at most")
       ->capture_default_str()
       ->check(CLI::Range(0, 20))
+      ->needs(certify);
+  sub->add_option("--refine", args->refine,
+                  "with --certify: halve lambda around the failing findings (local) or everywhere (halve)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"local", "halve"}))
       ->needs(certify);
   sub->add_flag("--quiet", args->quiet, "no progress line and no summary");
   sub->callback([&action, args] { action = [args] { return run_mesh(*args); }; });

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,13 @@ struct MeshProgress {
   std::string phase;  // "protection", "surface", "volume"
   long vertices = 0;
   double seconds = 0;  // since the start of the run
+};
+
+// A ball in which the size bound is at most `lambda` (local refinement).
+struct SizeZone {
+  Point3 centre{0, 0, 0};
+  double radius = 0;
+  double lambda = 0;
 };
 
 // The quality criteria of DelPSC(D, lambda, rho0). Lengths are in the
@@ -37,6 +45,9 @@ struct MeshCriteria {
   // unless a vertex is weighted (at D1 the balls' spacing and the input's
   // angles rule). Bounds up to about 30 degrees end (Chew).
   double facet_angle = 0;
+  // Local refinement: inside each zone the size bound (and the protecting
+  // balls' cap with it) is at most the zone's lambda.
+  std::vector<SizeZone> zones;
 };
 
 // How the protecting balls are sized (relative to lambda and the diagonal).

@@ -118,6 +118,10 @@ MeshResult Mesher::run() {
   ProtectionOptions popt;
   popt.cap = params_.protection.cap_factor * lambda_;
   popt.floor = params_.protection.floor_rel * diag_;
+  if (!params_.criteria.zones.empty())
+    popt.cap_at = [this](const Point3& p) {
+      return params_.protection.cap_factor * zone_lambda(params_.criteria.zones, p, lambda_);
+    };
   protection_ = std::make_unique<Protection>(psc_, inc_, domain_, popt);
   bool ok = protection_->build();
   if (!ok) budget_message_ = protection_->message();
@@ -189,6 +193,13 @@ MeshResult mesh_psc(const Psc& psc, const MeshParameters& params) {
     throw InputError("mesh-parameter", "rho", "rho must be a number greater than 1");
   if (!std::isfinite(c.lambda) || !std::isfinite(c.lambda_rel) || (c.lambda <= 0 && !(c.lambda_rel > 0)))
     throw InputError("mesh-parameter", "lambda", "lambda must be a positive finite number");
+  for (size_t i = 0; i < c.zones.size(); ++i) {
+    const SizeZone& z = c.zones[i];
+    const bool finite = std::isfinite(z.centre[0]) && std::isfinite(z.centre[1]) && std::isfinite(z.centre[2]);
+    if (!finite || !(z.radius > 0) || !std::isfinite(z.radius) || !(z.lambda > 0) || !std::isfinite(z.lambda))
+      throw InputError("mesh-parameter", "zone " + std::to_string(i),
+                       "a size zone needs a finite centre and a positive finite radius and lambda");
+  }
   if (psc.vertices.empty())
     throw InputError("mesh-parameter", "file", "the PSC has no vertices");
   mesher::Mesher m(psc, params);

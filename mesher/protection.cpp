@@ -53,7 +53,7 @@ double Protection::corner_radius(int k) const {
   in.corners = {k};
   in.curves = inc_.corner_curves[k];
   in.patches = inc_.corner_patches[k];
-  double r = oracle_.bound(c, in, corner_cap_[k]);
+  double r = oracle_.bound(c, in, std::min(corner_cap_[k], cap_at(c)));
   // An incident curve must leave the ball: a fifth of its farthest reach.
   for (int cv : inc_.corner_curves[k]) {
     double reach = 0;
@@ -84,7 +84,10 @@ bool Protection::cover_curve(int c, std::vector<Ball>& out) const {
     }
     return cap;
   };
-  auto bound_at = [&](double s) { return oracle_.bound(poly.at(s), in, cone_cap(s)); };
+  auto bound_at = [&](double s) {
+    const Point3 x = poly.at(s);
+    return oracle_.bound(x, in, std::min(cone_cap(s), cap_at(x)));
+  };
 
   // Samples: polyline vertices and a uniform grid, refined where h is small
   // compared with the spacing (outside the end corners' balls).
@@ -271,7 +274,7 @@ void Protection::assemble() {
     in.patches = {static_cast<int>(p)};
     for (int i = 0; i < 3; ++i) {
       const Point3& x = psc_.vertices[pick[i]];
-      const double r = std::min(oracle_.bound(x, in, seed_cap_[p][i]), 0.3 * pair);
+      const double r = std::min(oracle_.bound(x, in, std::min(seed_cap_[p][i], cap_at(x))), 0.3 * pair);
       balls_.push_back(Ball{x, r, 2, static_cast<int>(p), static_cast<double>(i)});
     }
   }

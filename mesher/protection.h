@@ -7,7 +7,9 @@
 // trees in mesher/domain.h).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -41,6 +43,9 @@ struct Ball {
 
 struct ProtectionOptions {
   double cap = 1;      // largest radius
+  // The largest radius at a point where it is below cap (local refinement);
+  // empty: cap everywhere.
+  std::function<double(const Point3&)> cap_at;
   double floor = 0;    // smallest radius ball refinement may reach
   int max_rounds = 200;
 };
@@ -76,6 +81,7 @@ class Protection {
  private:
   struct Cone { double s, r; };
   double corner_radius(int k) const;
+  double cap_at(const Point3& p) const { return opt_.cap_at ? std::min(opt_.cap, opt_.cap_at(p)) : opt_.cap; }
   bool cover_curve(int c, std::vector<Ball>& out) const;
   void assemble();
   bool shrink_ball(const Ball& b, const std::string& why);

@@ -28,6 +28,7 @@
 #include "mesher/disk_condition.h"
 #include "mesher/domain.h"
 #include "mesher/protection.h"
+#include "mesher/size_zones.h"
 #include "psc/incidence.h"
 
 namespace delpsc::mesher {
@@ -249,7 +250,8 @@ class Mesher {
   double diag_ = 1, lambda_ = 1;
   std::vector<Apex> apexes_;  // cone apexes: the size bound shrinks towards them
   double size_bound(const Point3& x) const {
-    return apexes_.empty() ? lambda_ : apex_size_bound(apexes_, x, lambda_);
+    const double lambda = zone_lambda(params_.criteria.zones, x, lambda_);
+    return apexes_.empty() ? lambda : apex_size_bound(apexes_, x, lambda);
   }
   std::string phase_ = "protection";
   std::string budget_message_;

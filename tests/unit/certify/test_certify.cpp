@@ -2,13 +2,16 @@
 // and the command line around them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "certify/certificate.h"
 #include "certify/certify.h"
+#include "certify/local_refinement.h"
 #include "certify/sha256.h"
+#include "generators/generators.h"
 #include "psc/errors.h"
 #include "psc/mesh_io.h"
 #include "psc/psc_json.h"
@@ -97,6 +100,7 @@ TEST(Certify, EveryDifferenceIsNamed) {
 // the quality check fail at every lambda.
 TEST(Certify, NotCertifiedNamesTheFailures) {
   CertifyOptions o = cube_options(0.15, 1);
+  o.refinement = Refinement::Halve;
   o.verify.quality.min_dihedral_deg = 89;
   const CertifyResult r = certify_mesh(testing::unit_cube_psc(), temp_path("cube3.vtu"), o);
   EXPECT_FALSE(r.certified);
@@ -105,6 +109,91 @@ TEST(Certify, NotCertifiedNamesTheFailures) {
   EXPECT_GT(r.attempts[1].vertices, r.attempts[0].vertices);
   EXPECT_NE(r.message.find("not certified after 2 attempt(s)"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("quality: dihedral-below-threshold on volume:0"), std::string::npos) << r.message;
+}
+
+double dist(const Point3& a, const Point3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+bool in_zone(const SizeZone& z, const Point3& p) { return dist(z.centre, p) <= z.radius; }
+
+VerifyReport failing(const std::string& check, const Finding& f) {
+  VerifyReport r;
+  CheckResult c;
+  c.name = check;
+  c.status = CheckStatus::Fail;
+  c.findings = {f};
+  c.total_findings = 1;
+  r.checks = {c};
+  return r;
+}
+
+// Where the zones go: around a finding's simplex (kZoneReach local lambdas
+// beyond it, at half the local lambda), over the input element a finding
+// without simplex names, over a volume only when nothing else fails, and
+// nowhere for an undecided check (it names nothing to place).
+TEST(LocalRefinement, ZonesGoWhereTheFindingsAre) {
+  const Psc cube = testing::unit_cube_psc();
+  StratifiedMesh mesh;
+  mesh.points = {{0, 0, 0}, {0.1, 0, 0}, {0.9, 0.9, 0.9}};
+  const std::vector<SizeZone> none;
+  auto z = zones_around_failures(cube, failing("tbp", {"facet-meets-patch-in-a-loop", "patch:0", {0, 1}, ""}), mesh, 0.2, none);
+  ASSERT_EQ(z.size(), 1u);
+  EXPECT_DOUBLE_EQ(z[0].lambda, 0.1);
+  EXPECT_NEAR(z[0].radius, 0.05 + kZoneReach * 0.2, 1e-12);
+  EXPECT_TRUE(in_zone(z[0], mesh.points[0]) && in_zone(z[0], mesh.points[1]));
+  EXPECT_FALSE(in_zone(z[0], mesh.points[2]));
+
+  // Inside an earlier zone the local lambda is that zone's.
+  const auto deeper = zones_around_failures(cube, failing("tbp", {"x", "patch:0", {0}, ""}), mesh, 0.2, z);
+  ASSERT_EQ(deeper.size(), 1u);
+  EXPECT_DOUBLE_EQ(deeper[0].lambda, 0.05);
+
+  const auto patch = zones_around_failures(cube, failing("topology", {"betti-mismatch", "patch:0", {}, ""}), mesh, 0.2, none);
+  ASSERT_EQ(patch.size(), 1u);
+  for (const auto& t : cube.patches[0].triangles)
+    for (int v : t) EXPECT_TRUE(in_zone(patch[0], cube.vertices[v])) << "the whole input patch";
+
+  VerifyReport both = failing("topology", {"betti-mismatch", "volume:0", {}, ""});
+  both.checks[0].findings.push_back({"betti-mismatch", "patch:0", {}, ""});
+  EXPECT_EQ(zones_around_failures(cube, both, mesh, 0.2, none).size(), 1u) << "the patch only";
+  const auto volume = zones_around_failures(cube, failing("topology", {"betti-mismatch", "volume:0", {}, ""}), mesh, 0.2, none);
+  ASSERT_EQ(volume.size(), 1u);
+  for (const Point3& p : cube.vertices) EXPECT_TRUE(in_zone(volume[0], p));
+
+  VerifyReport unsure;
+  CheckResult c;
+  c.name = "tbp";
+  c.status = CheckStatus::Undecided;
+  c.undecided_reasons = {"degenerate"};
+  unsure.checks = {c};
+  EXPECT_TRUE(zones_around_failures(cube, unsure, mesh, 0.2, none).empty());
+}
+
+// A torus at lambda_rel 0.25 is not homeomorphic (topology fails on its
+// patch); local refinement keeps lambda, adds zones, and certifies, and the
+// certificate records the zones that reproduce the mesh.
+TEST(Certify, LocalRefinementKeepsLambdaAndRecordsItsZones) {
+  const Psc torus = generate_psc("torus", 1);
+  const std::string in = temp_path("torus.psc.json"), out = temp_path("torus.vtu");
+  write_psc_json(torus, in);
+  CertifyOptions o;
+  o.params.criteria.lambda_rel = 0.25;
+  o.max_refinements = 3;
+  const CertifyResult r = certify_mesh(torus, out, o);
+  ASSERT_TRUE(r.certified) << r.message;
+  ASSERT_GE(r.attempts.size(), 2u) << "the first attempt must fail for this test to mean anything";
+  EXPECT_EQ(r.attempts.back().lambda, r.attempts.front().lambda);
+  EXPECT_GT(r.attempts.back().zones, 0);
+  EXPECT_EQ(r.zones.size(), static_cast<size_t>(r.attempts.back().zones));
+  const nlohmann::json cert = make_certificate(in, out, {}, r);
+  ASSERT_EQ(cert["zones"].size(), r.zones.size());
+  EXPECT_EQ(cert["zones"][0]["lambda"].get<double>(), r.zones[0].lambda);
+
+  MeshParameters again = o.params;
+  again.criteria.lambda = r.attempts.back().lambda;
+  again.criteria.zones = r.zones;
+  EXPECT_EQ(mesh_psc(torus, again).mesh.points, read_mesh(out).points) << "lambda and zones reproduce the mesh";
 }
 
 // The command: exit 0 with OUT and OUT.certificate.json; verify

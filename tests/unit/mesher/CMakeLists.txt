@@ -32,3 +32,6 @@ delpsc_add_gtest(test_sliver_relocation LABELS unit
 delpsc_add_gtest(test_sliver_steiner LABELS unit
   SOURCES test_sliver_steiner.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_verify delpsc_generators)
+delpsc_add_gtest(test_size_zones LABELS unit
+  SOURCES test_size_zones.cpp
+  LIBS delpsc_mesher delpsc_generators)
