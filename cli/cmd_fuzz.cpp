@@ -280,7 +280,7 @@ void add_fuzz_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
   sub->add_option("--certify-halvings", args->certify_halvings,
-                  "property certify: further halvings of lambda after the finest, until every check passes")
+                  "property certify: further refinement rounds after the finest lambda (as mesh --certify makes them), until every check passes")
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
   sub->add_option("--case-seconds", args->case_seconds, "time budget of one case")

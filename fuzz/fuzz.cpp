@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "certify/local_refinement.h"
 #include "fuzz/oracle_property.h"
 #include "mesher/delpsc_mesher.h"
 #include "psc/validate.h"
@@ -76,22 +77,30 @@ std::string undecided_checks(const VerifyReport& report, const std::vector<std::
 const std::vector<std::string> kEveryCheck = {"vertices", "manifold", "boundary", "topology", "tbp"};
 
 // `certify`: the finest lambda's judgement, then up to certify_halvings
-// further halvings, until every check passes. Fails with the last round's
-// findings; undecided when the last round's only trouble was undecided.
+// further refinement rounds as `delpsc mesh --certify` makes them (lambda
+// halved in zones around the failures, everywhere when none can be
+// placed), until every check passes. Fails with the last round's findings;
+// undecided when the last round's only trouble was undecided.
 template <class Fail, class Undecided>
-void judge_certify(const Psc& psc, const FuzzOptions& options, const VerifyReport& finest, const std::string& at,
-                   FuzzOutcome& out, Fail fail, Undecided undecided) {
+void judge_certify(const Psc& psc, const FuzzOptions& options, const VerifyReport& finest, const StratifiedMesh& mesh,
+                   const std::string& at, FuzzOutcome& out, Fail fail, Undecided undecided) {
   if (finest.passed()) return;
   std::string findings = at + first_findings(finest, kEveryCheck);
   std::string unsure = at + undecided_checks(finest, kEveryCheck);
   bool failed = finest.verdict() == CheckStatus::Fail;
+  MeshParameters params;
+  params.criteria.lambda = options.lambda_rel / std::pow(2.0, options.halvings) * bounding_box(psc.vertices).diagonal();
+  params.budgets.max_vertices = options.max_vertices;
+  params.budgets.time_limit_s = options.time_limit_s;
+  VerifyReport report = finest;
+  StratifiedMesh judged = mesh;
   for (int h = 1; h <= options.certify_halvings; ++h) {
-    MeshParameters params;
-    params.criteria.lambda_rel = options.lambda_rel / std::pow(2.0, options.halvings + h);
-    params.budgets.max_vertices = options.max_vertices;
-    params.budgets.time_limit_s = options.time_limit_s;
-    const MeshResult result = mesh_psc(psc, params);
-    const std::string here = "lambda_rel " + std::to_string(params.criteria.lambda_rel) + ": ";
+    const auto more = zones_around_failures(psc, report, judged, params.criteria.lambda, params.criteria.zones);
+    if (more.empty()) params.criteria.lambda /= 2;
+    params.criteria.zones.insert(params.criteria.zones.end(), more.begin(), more.end());
+    MeshResult result = mesh_psc(psc, params);
+    const std::string here = "lambda " + std::to_string(params.criteria.lambda) + ", " +
+                             std::to_string(params.criteria.zones.size()) + " zones: ";
     out.mesh_vertices = static_cast<long>(result.mesh.points.size());
     if (result.status != MeshStatus::Ok) {
       fail("certify", here + "budget exhausted before a certified mesh: " + result.message + " (before: " + findings + ")");
@@ -99,13 +108,14 @@ void judge_certify(const Psc& psc, const FuzzOptions& options, const VerifyRepor
     }
     VerifyOptions vo;
     vo.checks = kEveryCheck;
-    const VerifyReport report = verify_mesh(psc, result.mesh, vo);
+    report = verify_mesh(psc, result.mesh, vo);
     if (report.passed()) return;
+    judged = std::move(result.mesh);
     failed = report.verdict() == CheckStatus::Fail;
     findings = here + first_findings(report, kEveryCheck);
     unsure = here + undecided_checks(report, kEveryCheck);
   }
-  const std::string tried = " (after " + std::to_string(options.certify_halvings) + " further halvings)";
+  const std::string tried = " (after " + std::to_string(options.certify_halvings) + " further refinement rounds)";
   if (failed) fail("certify", findings + tried);
   else undecided("certify", unsure + tried);
 }
@@ -218,7 +228,7 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
           fail("tbp-implies-homeomorphic", at + "tbp passes but " + topology);
         if (t12.empty() && tbp && tbp->status == CheckStatus::Undecided && !topology.empty())
           undecided("tbp-implies-homeomorphic", at + "topology fails and " + undecided_checks(report, {"tbp"}));
-        if (finest) judge_certify(psc, options, report, at, out, fail, undecided);
+        if (finest) judge_certify(psc, options, report, result.mesh, at, out, fail, undecided);
         if (out.mesh_vertices < kOracleMaxVertices && !out.fails("oracle-agrees"))
           if (const std::string o = oracle_property_message(psc, result.mesh); !o.empty()) fail("oracle-agrees", at + o);
         if (h == 0 && options.check_determinism) {

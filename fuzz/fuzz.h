@@ -26,7 +26,8 @@ struct FuzzOptions {
   double time_limit_s = 60;
   // Mesh the coarsest lambda twice and compare the outputs.
   bool check_determinism = true;
-  // `certify` may halve lambda this many more times after the finest.
+  // `certify` may refine this many more rounds after the finest lambda (as
+  // `delpsc mesh --certify --refine local` does).
   int certify_halvings = 3;
 };
 
@@ -39,8 +40,8 @@ struct FuzzOptions {
 //                      (Edelsbrunner-Shah; holds however coarse the mesh)
 //   certify            every check (vertices, manifold, boundary, topology,
 //                      tbp) passes at the finest lambda or within
-//                      certify_halvings further halvings: what `delpsc mesh
-//                      --certify` delivers. DelPSC's theorem promises a
+//                      certify_halvings further refinement rounds: what
+//                      `delpsc mesh --certify` delivers. DelPSC's theorem promises a
 //                      homeomorphic mesh only for lambda small enough, so a
 //                      coarse mesh that is not yet homeomorphic is no failure.
 //   oracle-agrees      at every lambda whose mesh has fewer than 5000 vertices:

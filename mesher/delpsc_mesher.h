@@ -57,6 +57,9 @@ struct ProtectionSizing {
   // Ball refinement never shrinks a ball below floor_rel * diagonal;
   // needing to is reported as budget_exhausted.
   double floor_rel = 1e-5;
+  // Protection property 3(b) when the balls are placed (not only through
+  // ball refinement during Mesh2Complex).
+  bool topology_at_placement = true;
 };
 
 // Budgets: running out is status budget_exhausted, never a hang.

@@ -118,6 +118,7 @@ MeshResult Mesher::run() {
   ProtectionOptions popt;
   popt.cap = params_.protection.cap_factor * lambda_;
   popt.floor = params_.protection.floor_rel * diag_;
+  if (params_.protection.topology_at_placement) popt.topology = &ball_topology_;
   if (!params_.criteria.zones.empty())
     popt.cap_at = [this](const Point3& p) {
       return params_.protection.cap_factor * zone_lambda(params_.criteria.zones, p, lambda_);

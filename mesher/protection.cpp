@@ -345,6 +345,20 @@ std::string Protection::violation_reason(const Ball& a, const Ball& b, bool adja
   return "it meets the ball on " + other + ", which it must not: " + size;
 }
 
+std::string Protection::topology_violation(const Ball& b) {
+  const auto key = std::make_tuple(b.dim, b.element, b.s, b.radius);
+  if (auto it = topology_seen_.find(key); it != topology_seen_.end()) return it->second;
+  const double R = 2 * b.radius;
+  std::string why;
+  if (b.dim == 1 && !opt_.topology->curve_is_arc(b.element, b.center, R))
+    why = "twice its radius meets " + element_name(Stratum::Curve, b.element) + " in more than one arc (property 3(b))";
+  const auto& patches = b.dim == 0 ? inc_.corner_patches[b.element] : inc_.curve_patches[b.element];
+  for (int p : patches)
+    if (why.empty() && !opt_.topology->patch_is_disk(p, b.center, R))
+      why = "twice its radius meets " + element_name(Stratum::Patch, p) + " in more than a disk (property 3(b))";
+  return topology_seen_[key] = why;
+}
+
 bool Protection::shrink_ball(const Ball& b, const std::string& why) {
   const double r = 0.5 * b.radius;
   if (r < opt_.floor) {
@@ -405,6 +419,10 @@ bool Protection::build() {
       to_shrink.push_back({a, violation_reason(a, b, adjacent(v[0], v[1]))});
       to_shrink.push_back({b, violation_reason(b, a, adjacent(v[0], v[1]))});
     }
+    if (opt_.topology)
+      for (const Ball& b : balls_)
+        if (b.dim <= 1)
+          if (std::string why = topology_violation(b); !why.empty()) to_shrink.push_back({b, why});
     if (to_shrink.empty()) return true;
     // One halving per ball per round, in a fixed order.
     auto key = [](const Ball& x) { return std::tie(x.dim, x.element, x.s); };

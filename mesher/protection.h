@@ -9,11 +9,14 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
+#include <tuple>
 #include <functional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "mesher/ball_topology.h"
 #include "mesher/polyline.h"
 #include "psc/incidence.h"
 #include "psc/psc.h"
@@ -46,6 +49,11 @@ struct ProtectionOptions {
   // The largest radius at a point where it is below cap (local refinement);
   // empty: cap everywhere.
   std::function<double(const Point3&)> cap_at;
+  // Protection property 3(b) at placement when set: every corner and curve
+  // ball B(c, r) is shrunk until B(c, 2r) meets its curve in one arc and
+  // each incident patch in a disk (the ball Mesh2Complex's Disk Condition
+  // repairs rely on, Lemma 5.2), before any surface point exists.
+  const BallTopology* topology = nullptr;
   double floor = 0;    // smallest radius ball refinement may reach
   int max_rounds = 200;
 };
@@ -86,6 +94,9 @@ class Protection {
   void assemble();
   bool shrink_ball(const Ball& b, const std::string& why);
   std::string violation_reason(const Ball& a, const Ball& b, bool adjacent) const;  // for messages
+  // Why B(c, 2r) of a corner or curve ball breaks property 3(b), "" when it
+  // holds (decided once per centre and radius).
+  std::string topology_violation(const Ball& b);
   bool place_all();
 
   const Psc& psc_;
@@ -104,6 +115,7 @@ class Protection {
   std::vector<Ball> balls_;
   std::vector<std::vector<int>> sequences_;
   std::vector<std::vector<int>> neighbours_;
+  std::map<std::tuple<int, int, double, double>, std::string> topology_seen_;
   long refinements_ = 0;
   std::string message_;
 };

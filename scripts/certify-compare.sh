@@ -3,8 +3,8 @@
 # inputs that need refinement: the certify regression cases (corpus/
 # regression, property certify, from their lambda_rel) and the named corpus
 # cases at a coarse lambda_rel. One line per case that did not certify at
-# once: attempts, vertices and seconds of each mode; then the medians of
-# local/halve over those cases.
+# once: attempts, vertices and seconds of each mode; then the medians and
+# the ratio of the totals, local/halve, over those cases.
 # Usage: scripts/certify-compare.sh [BUILD_DIR] [CORPUS_LAMBDA_REL] [MAX_REFINEMENTS] [OUT_DIR]
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
@@ -64,5 +64,8 @@ rows = [list(map(float, l.split())) for l in open(sys.argv[1]) if l.strip()]
 if rows:
     v = statistics.median(r[0] / r[1] for r in rows)
     t = statistics.median(r[2] / r[3] for r in rows)
-    print(f"both certified on {len(rows)} cases: median local/halve vertices {v:.3f}, seconds {t:.3f}")
+    tv = sum(r[0] for r in rows) / sum(r[1] for r in rows)
+    ts = sum(r[2] for r in rows) / sum(r[3] for r in rows)
+    print(f"both certified on {len(rows)} cases: local/halve median vertices {v:.3f}, seconds {t:.3f}; "
+          f"totals: vertices {tv:.3f}, seconds {ts:.3f}")
 PY

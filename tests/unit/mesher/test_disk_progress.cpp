@@ -1,6 +1,7 @@
 // When Disk Condition repairs at a weighted point make no progress: the ball
-// topology test (protection property 3(b) in B(p, 2r)) and the fuzz case
-// that spent 5000 repairs per rim ball before its ball was refined.
+// topology test (protection property 3(b) in B(p, 2r)), the fuzz case
+// that spent 5000 repairs per rim ball before its ball was refined, and the
+// same test applied when the balls are placed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -110,15 +111,52 @@ TEST(BallTopology, ConeApexIsInside) {
 // Two rim balls (radius 1.1 times their hole's) failed the Disk Condition
 // ("wrong-boundary") for 5000 repairs each before the fixed bound refined
 // them: 10129 Disk Condition points, 7878 vertices, 20 s. The no-progress
-// test refines them once their umbrellas are finer than the ball.
+// test refines them once their umbrellas are finer than the ball (with
+// property 3(b) left to Mesh2Complex, as it was before placement checked it).
 TEST(DiskProgress, RimBallsAcrossHolesAreRefinedEarly) {
   const Psc psc = holes_case();
-  const MeshResult r = testing::run(psc, 0.2, false);
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.2;
+  p.protection.topology_at_placement = false;
+  const MeshResult r = mesh_psc(psc, p);
   ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
   EXPECT_LE(r.stats.rebuilds, 2) << "one refinement per rim ball";
   EXPECT_LT(r.stats.inserted_disk, 500);
   EXPECT_LT(static_cast<long>(r.mesh.points.size()), 1000);
   testing::expect_t1_t2(psc, r);
+}
+
+// Property 3(b) at placement: the same rim balls are shrunk before any
+// surface point exists, so Mesh2Complex never rebuilds; and every curve
+// ball of the output, at twice its radius, meets its curve in one arc and
+// each incident patch in a disk. Without it the rim balls are refined later.
+TEST(ProtectionTopology, RimBallsAreShrunkAtPlacement) {
+  const Psc psc = holes_case();
+  const Incidences inc = derive_incidences(psc);
+  const BallTopology topo(psc);
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.2;
+  p.protection.topology_at_placement = false;
+  const MeshResult late = mesh_psc(psc, p);
+  ASSERT_EQ(late.status, MeshStatus::Ok) << late.message;
+  EXPECT_GE(late.stats.rebuilds, 1) << "without the check at placement Mesh2Complex must refine the rim balls";
+  p.protection.topology_at_placement = true;
+  const MeshResult r = mesh_psc(psc, p);
+  ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
+  EXPECT_EQ(r.stats.rebuilds, 0);
+  testing::expect_t1_t2(psc, r);
+  std::vector<int> curve_of(r.mesh.points.size(), -1);
+  for (const auto& e : r.mesh.edges)
+    for (int v : e.v) curve_of[v] = e.curve;
+  int checked = 0;
+  for (size_t v = 0; v < r.mesh.points.size(); ++v) {
+    if (r.mesh.point_dimension[v] != 1 || r.mesh.weights[v] <= 0 || curve_of[v] < 0) continue;
+    const double R = 2 * r.mesh.weights[v];
+    EXPECT_TRUE(topo.curve_is_arc(curve_of[v], r.mesh.points[v], R)) << "vertex " << v;
+    for (int s : inc.curve_patches[curve_of[v]]) EXPECT_TRUE(topo.patch_is_disk(s, r.mesh.points[v], R)) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
 }
 
 }  // namespace
