@@ -13,23 +13,16 @@ LAMBDA=${2:-0.25}
 REFINEMENTS=${3:-5}
 OUT=${4:-$(mktemp -d)}
 mkdir -p "$OUT"
-python3 - "$ROOT/corpus" "$ROOT/data/cgal" "$LAMBDA" > "$OUT/cases.txt" <<'PY'
+python3 - "$ROOT/corpus" > "$OUT/cases.txt" <<'PY'
 import glob, json, os, sys
-corpus, cad, lam = sys.argv[1:4]
+corpus = sys.argv[1]
 for f in sorted(glob.glob(f"{corpus}/regression/*.case.json")):
     c = json.load(open(f))
     if c.get("property") == "certify" and c.get("status") == "fixed":
         print(os.path.basename(f)[:-10], c["options"]["lambda_rel"], "file", f[:-10] + ".psc.json")
-for c in json.load(open(f"{corpus}/manifest.json"))["cases"]:
-    if "regression" in c.get("tags", []) or c.get("mesh_command"):
-        continue
-    s = c["source"]
-    if "cad" in s:
-        print(c["name"], lam, "file", f"{cad}/{s['cad']}")
-    elif "generator" in s:
-        sets = " ".join(f"--set {k}={v}" for k, v in s.get("set", {}).items())
-        print(c["name"], lam, "gen", f"{s['generator']} --seed {s.get('seed', 1)} {sets}".strip())
 PY
+python3 "$ROOT/scripts/corpus-runs.py" --cases "$ROOT/corpus/manifest.json" "$ROOT/data/cgal" |
+  sed "s/^\([^ ]*\) cad /\1 $LAMBDA file /; s/^\([^ ]*\) gen /\1 $LAMBDA gen /" >> "$OUT/cases.txt"
 run() {  # name input lambda mode -> "attempts vertices seconds certified"
   local out=$OUT/$1.$4.vtu start rc
   start=$(date +%s.%N)

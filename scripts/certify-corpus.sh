@@ -10,19 +10,7 @@ LAMBDA=${2:-0.08}
 REFINEMENTS=${3:-3}
 OUT=${4:-$(mktemp -d)}
 mkdir -p "$OUT"
-python3 - "$ROOT/corpus/manifest.json" "$ROOT/data/cgal" "$OUT" > "$OUT/cases.txt" <<'PY'
-import json, sys
-manifest, cad, out = sys.argv[1:4]
-for c in json.load(open(manifest))["cases"]:
-    if "regression" in c.get("tags", []) or c.get("mesh_command"):
-        continue
-    s = c["source"]
-    if "cad" in s:
-        print(c["name"], "cad", f"{cad}/{s['cad']}")
-    elif "generator" in s:
-        sets = " ".join(f"--set {k}={v}" for k, v in s.get("set", {}).items())
-        print(c["name"], "gen", f"{s['generator']} --seed {s.get('seed', 1)} {sets}".strip())
-PY
+python3 "$ROOT/scripts/corpus-runs.py" --cases "$ROOT/corpus/manifest.json" "$ROOT/data/cgal" > "$OUT/cases.txt"
 certified=0 total=0
 printf '%-20s %-10s %9s %9s %8s  %s\n' case attempts lambda vertices seconds verdict
 while read -r name kind rest; do

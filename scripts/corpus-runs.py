@@ -3,15 +3,20 @@
 parameter sets) as one line: NAME PARAMS LAMBDA_REL RHO TIME_LIMIT KIND SOURCE,
 KIND "cad" with the model's path or "gen" with the generator's arguments.
 With CASES "regression": the kept counterexamples instead (KIND "file", the
-case's .psc.json, at each lambda its replay meshes).
-Usage: corpus-runs.py MANIFEST CAD_DIR [CASE,CASE...|regression]"""
+case's .psc.json, at each lambda its replay meshes). With --cases: one line
+per named case, NAME KIND SOURCE, KIND "cad" (a path) or "gen".
+Usage: corpus-runs.py [--cases] MANIFEST CAD_DIR [CASE,CASE...|regression]"""
 import glob
 import json
 import os
 import sys
 
-manifest, cad = sys.argv[1:3]
-only = sys.argv[3] if len(sys.argv) > 3 else ""
+args = sys.argv[1:]
+per_case = args[:1] == ["--cases"]
+if per_case:
+    args = args[1:]
+manifest, cad = args[:2]
+only = args[2] if len(args) > 2 else ""
 if only == "regression":
     for f in sorted(glob.glob(os.path.join(os.path.dirname(manifest), "regression", "*.case.json"))):
         c = json.load(open(f))
@@ -34,6 +39,9 @@ for c in m["cases"]:
     else:
         sets = " ".join(f"--set {k}={v}" for k, v in s.get("set", {}).items())
         src = "gen " + f"{s['generator']} --seed {s.get('seed', 1)} {sets}".strip()
+    if per_case:
+        print(c["name"], src)
+        continue
     for p in c["params"]:
         if p.get("surface_only"):
             continue

@@ -27,6 +27,15 @@ Psc holes_case() {
                        {"width", 2.2275540485302727}});
 }
 
+// The holes case at lambda_rel 0.2, with property 3(b) checked when the
+// balls are placed or left to Mesh2Complex.
+MeshResult mesh_holes(bool topology_at_placement) {
+  MeshParameters p;
+  p.criteria.lambda_rel = 0.2;
+  p.protection.topology_at_placement = topology_at_placement;
+  return mesh_psc(holes_case(), p);
+}
+
 TEST(BallTopology, Distances) {
   const Point3 a{0, 0, 0}, b{1, 0, 0}, c{0, 1, 0};
   EXPECT_DOUBLE_EQ(point_segment_distance({0.5, 2, 0}, a, b), 2);
@@ -115,10 +124,7 @@ TEST(BallTopology, ConeApexIsInside) {
 // property 3(b) left to Mesh2Complex, as it was before placement checked it).
 TEST(DiskProgress, RimBallsAcrossHolesAreRefinedEarly) {
   const Psc psc = holes_case();
-  MeshParameters p;
-  p.criteria.lambda_rel = 0.2;
-  p.protection.topology_at_placement = false;
-  const MeshResult r = mesh_psc(psc, p);
+  const MeshResult r = mesh_holes(false);
   ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
   EXPECT_LE(r.stats.rebuilds, 2) << "one refinement per rim ball";
   EXPECT_LT(r.stats.inserted_disk, 500);
@@ -134,14 +140,10 @@ TEST(ProtectionTopology, RimBallsAreShrunkAtPlacement) {
   const Psc psc = holes_case();
   const Incidences inc = derive_incidences(psc);
   const BallTopology topo(psc);
-  MeshParameters p;
-  p.criteria.lambda_rel = 0.2;
-  p.protection.topology_at_placement = false;
-  const MeshResult late = mesh_psc(psc, p);
+  const MeshResult late = mesh_holes(false);
   ASSERT_EQ(late.status, MeshStatus::Ok) << late.message;
   EXPECT_GE(late.stats.rebuilds, 1) << "without the check at placement Mesh2Complex must refine the rim balls";
-  p.protection.topology_at_placement = true;
-  const MeshResult r = mesh_psc(psc, p);
+  const MeshResult r = mesh_holes(true);
   ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
   EXPECT_EQ(r.stats.rebuilds, 0);
   testing::expect_t1_t2(psc, r);
