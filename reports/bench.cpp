@@ -39,6 +39,11 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
   if (tool == "delpsc")
     return {bin, "mesh", input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
             "--report", report, "--time-limit", number_text(time_limit), "--quiet"};
+  // No run report: its times would be the last attempt's; the child's wall
+  // time holds every attempt and every judgement.
+  if (tool == "delpsc-certify")
+    return {bin, "mesh", input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
+            "--time-limit", number_text(time_limit), "--certify", "--quiet"};
   return {bin, "peer", tool, input, "-o", output, "--lambda-rel", number_text(lambda_rel), "--rho", number_text(rho),
           "--report", report, "--time-limit", number_text(time_limit)};
 }
@@ -188,7 +193,7 @@ json run_bench(const BenchOptions& options) {
         const std::string delpsc_mesh = dir + "/delpsc-" + number_text(lambda_rel) + ".vtu";
         const bool on_delpsc_mesh = tool == "tetgen-surface" || tool == "rt3-ceiling";
         const std::string tool_input = on_delpsc_mesh ? delpsc_mesh : input;
-        const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool == "delpsc" ? ".vtu" : ".mesh");
+        const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool.rfind("delpsc", 0) == 0 ? ".vtu" : ".mesh");
         const std::string report_path = output + ".report.json";
         std::vector<double> seconds, peaks, walls, starts;
         json row = {{"case", name}, {"lambda_rel", lambda_rel}, {"tool", tool}};
@@ -227,7 +232,7 @@ json run_bench(const BenchOptions& options) {
         row["peak_rss_kb"] = median(peaks);
         row["peak_rss_start_kb"] = median(starts);
         row["repeats"] = options.repeats;
-        if (tool != "delpsc" && !report.is_null()) row["switches"] = report.value("command", "");
+        if (tool.rfind("delpsc", 0) != 0 && !report.is_null()) row["switches"] = report.value("command", "");
         // Counts from the file each tool wrote, the same way for all.
         const json summary = mesh_summary(read_mesh(output));
         row["vertices"] = summary["points"];

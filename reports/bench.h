@@ -11,8 +11,10 @@
 
 namespace delpsc {
 
-// The tools the bench runs: DelPSC and the peers of `delpsc peer`.
-inline const std::vector<std::string> kBenchTools{"delpsc", "tetgen", "tetgen-keep", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized",
+// The tools the bench runs: DelPSC, DelPSC with its certificate (`mesh
+// --certify`: meshing, judging and refining, all timed) and the peers of
+// `delpsc peer`.
+inline const std::vector<std::string> kBenchTools{"delpsc", "delpsc-certify", "tetgen", "tetgen-keep", "tetgen-surface", "cgal", "cgal-opt", "cgal-sized",
                                                  "gmsh", "gmsh-hxt", "rt3-ceiling"};
 std::string bench_tool_list();  // "delpsc, tetgen, ..."
 

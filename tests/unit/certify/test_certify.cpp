@@ -217,5 +217,25 @@ TEST(CertifyCli, DeliversAndRechecks) {
   EXPECT_NE(bad.err.find("not a delpsc certificate"), std::string::npos) << bad.err;
 }
 
+// The bench's delpsc-certify: `mesh --certify` timed whole, beside the
+// plain mesh of the same case and size; the cube certifies at once, so both
+// deliver the same mesh and the certificate lies next to it.
+TEST(CertifyCli, BenchTimesTheCertificate) {
+  const std::string dir = temp_path("bench");
+  const std::string manifest = std::string(DELPSC_FIXTURES) + "/../../corpus/manifest.json";
+  const auto r = run_command(std::string(DELPSC_BINARY) + " bench -o " + dir + " --manifest " + manifest + " --cad-dir " +
+                             DELPSC_CGAL_DATA + " --cases cube --tools delpsc,delpsc-certify --lambda-rel 0.3 --repeats 1 --no-verify");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(dir + "/bench.json");
+  const nlohmann::json bench = nlohmann::json::parse(in);
+  ASSERT_EQ(bench["rows"].size(), 2u);
+  const nlohmann::json &plain = bench["rows"][0], &certified = bench["rows"][1];
+  EXPECT_EQ(certified["tool"], "delpsc-certify");
+  EXPECT_EQ(certified["status"], "ok");
+  EXPECT_EQ(certified["vertices"], plain["vertices"]);
+  EXPECT_NE(certified["command"].get<std::string>().find("--certify"), std::string::npos);
+  EXPECT_TRUE(std::ifstream(dir + "/cube/delpsc-certify-0.3.vtu.certificate.json").good());
+}
+
 }  // namespace
 }  // namespace delpsc
