@@ -352,7 +352,8 @@ std::string Protection::topology_violation(const Ball& b) {
   std::string why;
   if (b.dim == 1 && !opt_.topology->curve_is_arc(b.element, b.center, R))
     why = "twice its radius meets " + element_name(Stratum::Curve, b.element) + " in more than one arc (property 3(b))";
-  const auto& patches = b.dim == 0 ? inc_.corner_patches[b.element] : inc_.curve_patches[b.element];
+  const std::vector<int> seed_patch{b.element};
+  const auto& patches = b.dim == 0 ? inc_.corner_patches[b.element] : b.dim == 1 ? inc_.curve_patches[b.element] : seed_patch;
   for (int p : patches)
     if (why.empty() && !opt_.topology->patch_is_disk(p, b.center, R))
       why = "twice its radius meets " + element_name(Stratum::Patch, p) + " in more than a disk (property 3(b))";
@@ -421,8 +422,7 @@ bool Protection::build() {
     }
     if (opt_.topology)
       for (const Ball& b : balls_)
-        if (b.dim <= 1)
-          if (std::string why = topology_violation(b); !why.empty()) to_shrink.push_back({b, why});
+        if (std::string why = topology_violation(b); !why.empty()) to_shrink.push_back({b, why});
     if (to_shrink.empty()) return true;
     // One halving per ball per round, in a fixed order.
     auto key = [](const Ball& x) { return std::tie(x.dim, x.element, x.s); };

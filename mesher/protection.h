@@ -49,9 +49,9 @@ struct ProtectionOptions {
   // The largest radius at a point where it is below cap (local refinement);
   // empty: cap everywhere.
   std::function<double(const Point3&)> cap_at;
-  // Protection property 3(b) at placement when set: every corner and curve
-  // ball B(c, r) is shrunk until B(c, 2r) meets its curve in one arc and
-  // each incident patch in a disk (the ball Mesh2Complex's Disk Condition
+  // Protection property 3(b) at placement when set: every ball B(c, r) is
+  // shrunk until B(c, 2r) meets its curve in one arc and each incident
+  // patch (a seed's own) in a disk (the ball Mesh2Complex's Disk Condition
   // repairs rely on, Lemma 5.2), before any surface point exists.
   const BallTopology* topology = nullptr;
   double floor = 0;    // smallest radius ball refinement may reach
@@ -94,8 +94,8 @@ class Protection {
   void assemble();
   bool shrink_ball(const Ball& b, const std::string& why);
   std::string violation_reason(const Ball& a, const Ball& b, bool adjacent) const;  // for messages
-  // Why B(c, 2r) of a corner or curve ball breaks property 3(b), "" when it
-  // holds (decided once per centre and radius).
+  // Why B(c, 2r) of a ball breaks property 3(b), "" when it holds (decided
+  // once per centre and radius).
   std::string topology_violation(const Ball& b);
   bool place_all();
 
