@@ -11,7 +11,6 @@
 #include "certify/certify.h"
 #include "certify/local_refinement.h"
 #include "certify/sha256.h"
-#include "generators/generators.h"
 #include "psc/errors.h"
 #include "psc/mesh_io.h"
 #include "psc/psc_json.h"
@@ -170,15 +169,16 @@ TEST(LocalRefinement, ZonesGoWhereTheFindingsAre) {
   EXPECT_TRUE(zones_around_failures(cube, unsure, mesh, 0.2, none).empty());
 }
 
-// A torus at lambda_rel 0.25 is not homeomorphic (topology fails on its
-// patch); local refinement keeps lambda, adds zones, and certifies, and the
-// certificate records the zones that reproduce the mesh.
+// A kept fuzz torus is not homeomorphic at lambda_rel 0.2; local refinement
+// keeps lambda, adds zones, and certifies, and the certificate records the
+// zones that reproduce the mesh.
 TEST(Certify, LocalRefinementKeepsLambdaAndRecordsItsZones) {
-  const Psc torus = generate_psc("torus", 1);
-  const std::string in = temp_path("torus.psc.json"), out = temp_path("torus.vtu");
-  write_psc_json(torus, in);
+  const std::string in =
+      std::string(DELPSC_FIXTURES) + "/../../corpus/regression/fuzz-homeomorphic-torus-s1-961b5f.psc.json";
+  const Psc torus = read_psc_json(in);
+  const std::string out = temp_path("torus.vtu");
   CertifyOptions o;
-  o.params.criteria.lambda_rel = 0.25;
+  o.params.criteria.lambda_rel = 0.2;
   o.max_refinements = 3;
   const CertifyResult r = certify_mesh(torus, out, o);
   ASSERT_TRUE(r.certified) << r.message;
