@@ -2,10 +2,12 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
@@ -112,6 +114,38 @@ bool has_extension(const std::string& path, const char* wanted) {
   return ext == wanted;
 }
 
+// One PLY property as CGAL 5.5 reads it (it skips types it does not know).
+struct PlyProperty {
+  std::string name;
+  std::string type;       // the scalar's type, or a list's index type
+  std::string size_type;  // a list's length type; empty for a scalar
+};
+struct PlyElement {
+  std::string name;
+  long long items = 0;
+  int line = 0;
+  std::vector<PlyProperty> properties;
+};
+struct PlyHeader {
+  std::size_t format = 0;  // CGAL's numbering: 0 ascii, 1 little endian, 2 big endian
+  std::streamoff body = 0;
+  std::vector<PlyElement> elements;
+};
+
+// Calls f with a value of the PLY type `type` (char ... double), or returns false.
+template <class F>
+bool with_ply_type(const std::string& type, F&& f) {
+  if (type == "char" || type == "int8") return f(std::int8_t{}), true;
+  if (type == "uchar" || type == "uint8") return f(std::uint8_t{}), true;
+  if (type == "short" || type == "int16") return f(std::int16_t{}), true;
+  if (type == "ushort" || type == "uint16") return f(std::uint16_t{}), true;
+  if (type == "int" || type == "int32") return f(std::int32_t{}), true;
+  if (type == "uint" || type == "uint32") return f(std::uint32_t{}), true;
+  if (type == "float" || type == "float32") return f(float{}), true;
+  if (type == "double" || type == "float64") return f(double{}), true;
+  return false;
+}
+
 // CGAL's PLY reader (5.5) trusts the header where it reads: a "property" line
 // is added to the last element declared without checking that there is one
 // (std::vector::back() of an empty vector), and the first property named x, y
@@ -120,7 +154,7 @@ bool has_extension(const std::string& path, const char* wanted) {
 // unchecked when it has another. Both are undefined behaviour, found by the ply
 // fuzz harnesses (tests/fuzz_readers/findings/ply_*): refused here, before
 // CGAL reads.
-void check_ply_header(const std::string& path) {
+PlyHeader check_ply_header(const std::string& path) {
   static const std::set<std::string> scalars = {"char",  "int8",   "uchar", "uint8",   "short",  "int16",
                                                 "ushort", "uint16", "int",   "int32",   "uint",   "uint32",
                                                 "float", "float32", "double", "float64"};
@@ -128,6 +162,7 @@ void check_ply_header(const std::string& path) {
                                                    "short", "int16", "uint", "uint32", "int",   "int32"};
   std::ifstream in(path, std::ios::binary);
   const std::uintmax_t bytes = file_bytes(path);
+  PlyHeader header;
   std::string line, element, format;
   bool any_element = false;
   long long items = 0;
@@ -151,10 +186,14 @@ void check_ply_header(const std::string& path) {
     std::istringstream ls(line);
     std::string keyword;
     ls >> keyword;
-    if (number == 2) ls >> format;
+    if (number == 2) {
+      ls >> format;
+      header.format = format == "binary_little_endian" ? 1 : format == "binary_big_endian" ? 2 : 0;
+    }
     if (keyword == "end_header") {
       end_element();
-      return;
+      header.body = in.tellg();
+      return header;
     }
     if (keyword == "element") {
       end_element();
@@ -166,6 +205,7 @@ void check_ply_header(const std::string& path) {
       ls >> element >> items;  // CGAL reads the count as std::size_t: "-9" would wrap around
       if (items < 0) fail(number, "element " + element + " has a negative count");
       seen.clear();
+      header.elements.push_back({element, items, number, {}});
     }
     if (keyword != "property") continue;
     if (!any_element) fail(number, "a property before any element");
@@ -175,9 +215,13 @@ void check_ply_header(const std::string& path) {
       const std::string size_type = name;
       std::string index_type;
       ls >> index_type >> name;
-      if (list_sizes.count(size_type) && scalars.count(index_type)) ++properties;
+      if (list_sizes.count(size_type) && scalars.count(index_type)) {
+        ++properties;
+        header.elements.back().properties.push_back({name, index_type, size_type});
+      }
     } else if (scalars.count(type)) {
       ++properties;
+      header.elements.back().properties.push_back({name, type, ""});
     }
     if (seen[name]) continue;
     seen[name] = true;
@@ -190,6 +234,60 @@ void check_ply_header(const std::string& path) {
   }
   // CGAL then reads the elements from the end of the file (found by ply_ascii).
   throw InputError("ply-syntax", path, path + ": the header has no end_header line [ply-syntax]");
+}
+
+// CGAL 5.5 sizes a list's buffer from the length it reads in the body before
+// it reads one entry: a length of about 2^31 in a 300-byte file allocated
+// gigabytes (found by ply_ascii and ply_binary; tests/fuzz_readers/findings/
+// ply_*/list-length-*). The body is walked here with CGAL's own number reader
+// (so every length is the one CGAL will see) up to where CGAL would stop, and
+// a list longer than the bytes left could hold is refused. Lengths of 8 or 16
+// bits cannot cost more than half a megabyte, so only files with a 32-bit
+// length are walked.
+void check_ply_lists(const std::string& path, const PlyHeader& header) {
+  using CGAL::IO::internal::PLY_read_typed_number;
+  bool wide = false;
+  for (const PlyElement& e : header.elements)
+    for (const PlyProperty& p : e.properties)
+      wide = wide || p.size_type == "int" || p.size_type == "int32" || p.size_type == "uint" || p.size_type == "uint32";
+  const std::uintmax_t bytes = file_bytes(path);
+  if (!wide || bytes == 0) return;
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(header.body);
+  auto read = [&](const std::string& type) {
+    long double value = 0;
+    with_ply_type(type, [&](auto t) {
+      using T = decltype(t);
+      value = static_cast<long double>(PLY_read_typed_number<T>("", header.format).template read<T>(in));
+    });
+    return value;
+  };
+  for (const PlyElement& e : header.elements)
+    for (long long item = 0; item < e.items; ++item)
+      for (const PlyProperty& p : e.properties) {
+        if (p.size_type.empty()) {
+          read(p.type);
+          if (in.fail()) return;  // CGAL stops here too, having allocated nothing
+          continue;
+        }
+        const std::string what = path + " line " + std::to_string(e.line) + ": element " + e.name + " item " +
+                                 std::to_string(item) + ", list " + p.name;
+        const long double length = read(p.size_type);
+        if (in.fail())  // CGAL would size the list from a failed read (0, a clamped or an unset value)
+          throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
+                           what + ": its length is missing or unreadable [ply-list-length]");
+        const auto at = static_cast<std::uintmax_t>(in.tellg());
+        const std::uintmax_t left = bytes > at ? bytes - at : 0;
+        std::uintmax_t entry_bytes = 1;  // an ASCII entry is one character at least
+        if (header.format != 0) with_ply_type(p.type, [&](auto t) { entry_bytes = sizeof(t); });
+        if (length < 0 || length > static_cast<long double>(left / entry_bytes))
+          throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
+                           what + " claims " + std::to_string(static_cast<long long>(length)) + " entries, but the " +
+                               std::to_string(left) + " bytes left hold at most " + std::to_string(left / entry_bytes) +
+                               " [ply-list-length]");
+        for (long long k = 0; k < static_cast<long long>(length) && !in.fail(); ++k) read(p.type);
+        if (in.fail()) return;
+      }
 }
 
 }  // namespace
@@ -208,7 +306,7 @@ TriangleSoup read_triangle_soup(const std::string& path) {
     if (soup.triangles.empty()) throw InputError("surface-readable", path, path + ": holds no triangle");
     return soup;
   }
-  if (has_extension(path, ".ply")) check_ply_header(path);
+  if (has_extension(path, ".ply")) check_ply_lists(path, check_ply_header(path));
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;

@@ -73,6 +73,51 @@ TEST(ClaimedCounts, LyingHeadersFailFastWithExit2) {
   }
 }
 
+// A PLY list's length is read from the body: CGAL 5.5 sized its buffer from it
+// before reading an entry (2^31 entries from a 300-byte file: the ply fuzz
+// harnesses' out-of-memory findings). Refused naming the item and the rule.
+TEST(ClaimedCounts, PlyListLengthsFailFastNamingTheItem) {
+  const std::string dir = ::testing::TempDir() + "lists-" + std::to_string(::getpid());
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  // A tetrahedron whose fourth face (item 3) the cases replace.
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 4\nproperty list int int vertex_indices\nend_header\n";
+  const std::string ascii = header + "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n";
+  std::string binary = header;
+  binary.replace(binary.find("ascii"), 5, "binary_little_endian");
+  const std::uint32_t one = 0x3f800000u;  // 1.0f
+  for (std::uint32_t v : {0u, 0u, 0u, one, 0u, 0u, 0u, one, 0u, 0u, 0u, one}) binary += le32(v);
+  for (std::uint32_t v : {3u, 0u, 2u, 1u, 3u, 0u, 1u, 3u, 3u, 0u, 3u, 2u}) binary += le32(v);
+  const std::string item = "element face item 3, list vertex_indices";
+  const struct {
+    std::string name, bytes, says;
+  } cases[] = {
+      {"long.ply", ascii + "2000000000 1 2 3\n", item + " claims 2000000000 entries"},
+      {"overflow.ply", ascii + "99999999999 1 2 3\n", item + ": its length is missing or unreadable"},
+      {"missing.ply", ascii, item + ": its length is missing or unreadable"},
+      {"long-binary.ply", binary + le32(0x7ffffff0u) + le32(1), item + " claims 2147483632 entries"},
+      {"cut-binary.ply", binary + std::string("\x03\x00", 2), item + ": its length is missing or unreadable"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = dir + "/" + c.name;
+    std::ofstream(path, std::ios::binary) << c.bytes;
+    ChildLimits limits;
+    limits.seconds = 30;
+    limits.memory_mb = 200;
+    const ChildResult r = run_child({DELPSC_BINARY, "info", path}, limits);
+    EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.describe() << "\n" << r.err;
+    EXPECT_NE(r.err.find(path + " line 7: " + c.says), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find("[ply-list-length]"), std::string::npos) << c.name << ": " << r.err;
+  }
+  // The same files with true lengths read: the walk stays in step with CGAL's reader.
+  for (const std::string& ok : {ascii + "3 1 2 3\n", binary + le32(3) + le32(1) + le32(2) + le32(3)}) {
+    const std::string path = dir + "/ok.ply";
+    std::ofstream(path, std::ios::binary) << ok;
+    const ChildResult r = run_child({DELPSC_BINARY, "info", path}, ChildLimits{});
+    EXPECT_EQ(r.exit_code, 0) << r.describe() << "\n" << r.err;
+  }
+}
+
 // The guard rejects only what cannot fit: the same headers with true counts read.
 TEST(ClaimedCounts, TrueCountsStillRead) {
   const std::string dir = ::testing::TempDir() + "claimed-ok-" + std::to_string(::getpid());
