@@ -11,6 +11,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
@@ -20,6 +22,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <set>
+#include <vector>
 
 #include "psc/claimed_count.h"
 #include "psc/errors.h"
@@ -62,6 +66,51 @@ void require_vtu_counts_fit(const std::string& path) {
                              std::to_string(bytes) + " bytes cannot hold more than " + std::to_string(1000 * bytes) +
                              ", even compressed [claimed-count]");
     }
+}
+
+// VTK 9.1 makes one output array per distinct Name, from the first piece's
+// <PointData> and <CellData>, and then reads every piece's nested arrays into
+// them by position: a repeated name (or a piece whose arrays differ from the
+// first's) makes it read into a null array (SEGV in ReadArrayForCells, found
+// by the vtu harness: tests/fuzz_readers/findings/vtu/). VTK's own parse of
+// the XML (UpdateInformation) is checked here, before it reads any data.
+void require_vtu_arrays_match(vtkXMLUnstructuredGridReader& reader, const std::string& path) {
+  vtkXMLDataParser* parser = reader.GetXMLParser();
+  vtkXMLDataElement* root = parser ? parser->GetRootElement() : nullptr;
+  vtkXMLDataElement* grid = root ? root->FindNestedElementWithName("UnstructuredGrid") : nullptr;
+  if (!grid) return;  // VTK says what is wrong when it reads
+  auto fail = [&](const std::string& element, const std::string& why) {
+    throw InputError("vtu-array-name", element, path + ": " + element + " " + why + " [vtu-array-name]");
+  };
+  std::vector<std::string> first[2];
+  int piece = 0;
+  for (int i = 0; i < grid->GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* e = grid->GetNestedElement(i);
+    if (std::strcmp(e->GetName(), "Piece") != 0) continue;
+    const std::string where = "piece:" + std::to_string(piece);
+    for (int s = 0; s < 2; ++s) {
+      const char* section = s == 0 ? "PointData" : "CellData";
+      std::vector<std::string> names;
+      int sections = 0;
+      for (int j = 0; j < e->GetNumberOfNestedElements(); ++j) {
+        vtkXMLDataElement* data = e->GetNestedElement(j);
+        if (std::strcmp(data->GetName(), section) != 0) continue;
+        if (++sections > 1) fail(where, std::string("has two <") + section + "> sections");
+        std::set<std::string> seen;
+        for (int k = 0; k < data->GetNumberOfNestedElements(); ++k) {
+          const char* name = data->GetNestedElement(k)->GetAttribute("Name");
+          if (!name) continue;  // VTK skips unnamed arrays both times
+          if (!seen.insert(name).second)
+            fail(where, std::string("<") + section + "> has two arrays named '" + name + "'");
+          names.push_back(name);
+        }
+      }
+      if (piece == 0) first[s] = names;
+      else if (names != first[s])
+        fail(where, std::string("<") + section + "> has other arrays than piece:0's (VTK reads them by position)");
+    }
+    ++piece;
+  }
 }
 
 vtkSmartPointer<vtkIntArray> int_array(const char* name, vtkIdType n) {
@@ -153,7 +202,11 @@ StratifiedMesh read_vtu(const std::string& path) {
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->SetFileName(path.c_str());
   try {
-    reader->Update();
+    reader->UpdateInformation();
+    if (!errors->failed) {
+      require_vtu_arrays_match(*reader, path);
+      reader->Update();
+    }
   } catch (const std::bad_alloc&) {
     throw InputError("claimed-count", path, path + ": the counts it claims need more memory than there is [claimed-count]");
   }

@@ -158,6 +158,54 @@ TEST(MeshIo, TruncatedVtuIsRejected) {
   EXPECT_THROW(read_mesh(cut), InputError);
 }
 
+// The DataArray element named `name` inside `section` (e.g. "<CellData>"), with its line's indent.
+std::string data_array(const std::string& text, const std::string& section, const std::string& name) {
+  const size_t in = text.find(section);
+  const size_t at = text.rfind('\n', text.find("Name=\"" + name + "\"", in)) + 1;
+  const size_t end = text.find("</DataArray>", at) + std::string("</DataArray>\n").size();
+  return text.substr(at, end - at);
+}
+
+// VTK 9.1 reads a piece's arrays by position into arrays made per name: a
+// repeated name made it read into a null array (SEGV, the vtu fuzz harness).
+TEST(MeshIo, VtuArraysVtkWouldMisreadAreRefused) {
+  const std::string good = temp_path("arrays.vtu");
+  write_mesh(small_mesh(), good);
+  const std::string text = slurp(good);
+  auto with_copy = [&](const std::string& section, const std::string& name) {
+    const std::string block = data_array(text, section, name);
+    std::string bad = text;
+    bad.insert(bad.find(block) + block.size(), block);
+    return bad;
+  };
+  std::string two_pieces = text;  // the second piece lacks CellData's `element`
+  const size_t piece = two_pieces.find("    <Piece");
+  const size_t piece_end = two_pieces.find("</Piece>") + std::string("</Piece>\n").size();
+  std::string second = two_pieces.substr(piece, piece_end - piece);
+  second.erase(second.find(data_array(second, "<CellData>", "element")), data_array(second, "<CellData>", "element").size());
+  two_pieces.insert(piece_end, second);
+  const struct {
+    std::string name, text, says;
+  } cases[] = {
+      {"cells-twice.vtu", with_copy("<CellData>", "element"), "piece:0 <CellData> has two arrays named 'element'"},
+      {"points-twice.vtu", with_copy("<PointData>", "dimension"), "piece:0 <PointData> has two arrays named 'dimension'"},
+      {"pieces.vtu", two_pieces, "piece:1 <CellData> has other arrays than piece:0's"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = temp_path(c.name);
+    std::ofstream(path, std::ios::binary) << c.text;
+    try {
+      read_mesh(path);
+      ADD_FAILURE() << c.name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.rule(), "vtu-array-name") << c.name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("[vtu-array-name]"), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());  // the untouched file still reads
+}
+
 TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
   const std::string path = temp_path("out.stl");
   EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
