@@ -27,6 +27,7 @@
 #include "fuzz/counterexample.h"
 #include "fuzz/fuzz.h"
 #include "harness/child_process.h"
+#include "psc/atomic_file.h"
 #include "psc/errors.h"
 #include "reports/manifest.h"
 
@@ -157,6 +158,10 @@ int run_campaign(const FuzzArgs& a) {
       ChildLimits limits;
       limits.seconds = a.case_seconds * 8;  // the case, its shrinking and rewriting
       const ChildResult r = run_child(argv, limits);
+      // A child killed while writing a counterexample leaves its NAME.tmp.PID
+      // in --out, which live children share: only its own are removed.
+      const std::vector<std::string> partial =
+          r.outcome == ChildResult::Outcome::Exited ? std::vector<std::string>{} : remove_partial_outputs(a.out, r.pid);
       std::lock_guard<std::mutex> lock(mu);
       ++tried;
       const std::string family = case_of(a, o, n).family;
@@ -166,6 +171,8 @@ int run_campaign(const FuzzArgs& a) {
         ++by_property[r.outcome == ChildResult::Outcome::TimedOut ? "terminates (child timed out)" : "no-crash"];
         std::cerr << "delpsc fuzz: case " << n << " (" << generator_command(case_of(a, o, n)) << "): child "
                   << r.describe() << "\n";
+        for (const std::string& name : partial)
+          std::cerr << "delpsc fuzz: case " << n << ": removed its partial output " << a.out << "/" << name << "\n";
         continue;
       }
       try {

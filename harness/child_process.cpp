@@ -104,6 +104,7 @@ ChildResult run_child(const std::vector<std::string>& argv, const ChildLimits& l
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("fork failed");
+  result.pid = pid;
   if (pid == 0) {
     // Child: limits, redirections, its own process group (so a kill reaches
     // whatever it starts), then exec. Only async-signal-safe calls here.

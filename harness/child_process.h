@@ -22,6 +22,7 @@ struct ChildResult {
   Outcome outcome = Outcome::NotStarted;
   int exit_code = -1;     // when Exited
   int signal = 0;         // when Crashed (or killed after the time limit)
+  long pid = 0;           // its process id: names what it leaves behind (NAME.tmp.PID)
   double seconds = 0;     // wall clock
   long peak_rss_kb = 0;   // the child's maximum resident set size
   std::string out;        // its standard output

@@ -1,5 +1,8 @@
 #include "psc/atomic_file.h"
 
+#include <dirent.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -34,6 +37,23 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     out.close();
     if (!out) throw InputError("output-writable", path, "cannot write " + path);
   });
+}
+
+std::vector<std::string> remove_partial_outputs(const std::string& dir, long pid) {
+  std::vector<std::string> names, removed;
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return removed;
+  const std::string mark = pid > 0 ? ".tmp." + std::to_string(pid) : ".tmp.";
+  while (dirent* e = ::readdir(d)) {
+    const std::string n = e->d_name;
+    const size_t at = n.rfind(mark);
+    if (at != std::string::npos && (pid <= 0 || at + mark.size() == n.size())) names.push_back(n);
+  }
+  ::closedir(d);
+  std::sort(names.begin(), names.end());
+  for (const std::string& n : names)
+    if (std::remove((dir + "/" + n).c_str()) == 0) removed.push_back(n);
+  return removed;
 }
 
 }  // namespace delpsc

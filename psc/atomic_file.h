@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace delpsc {
 
@@ -14,5 +15,11 @@ void write_file_atomically(const std::string& path,
 
 // Convenience for text output.
 void write_text_atomically(const std::string& path, const std::string& text);
+
+// A writer killed by a signal leaves its temporary (NAME.tmp.PID) behind: a
+// runner whose child has ended removes them from the folder it wrote to, those
+// of process `pid` only when pid > 0 (a folder shared by live writers).
+// Returns the names removed, sorted.
+std::vector<std::string> remove_partial_outputs(const std::string& dir, long pid = 0);
 
 }  // namespace delpsc

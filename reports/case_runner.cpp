@@ -2,7 +2,6 @@
 
 #include "reports/expected_failures.h"
 
-#include <dirent.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 
 #include "generators/generators.h"
 #include "harness/child_process.h"
+#include "psc/atomic_file.h"
 #include "psc/errors.h"
 #include "reports/expected_failures.h"
 #include "reports/run_files.h"
@@ -47,24 +47,9 @@ std::string outcome_of(const ChildResult& r) {
   }
 }
 
-// A child killed while writing leaves its temporary (NAME.tmp.PID, see
-// psc/atomic_file.h) behind: once the step is over every such file in the case's
-// folder is a partial output, removed here and named in the step's record.
-json remove_partial_outputs(const std::string& dir) {
-  json removed = json::array();
-  DIR* d = ::opendir(dir.c_str());
-  if (!d) return removed;
-  std::vector<std::string> names;
-  while (dirent* e = ::readdir(d)) {
-    const std::string n = e->d_name;
-    if (n.find(".tmp.") != std::string::npos) names.push_back(n);
-  }
-  ::closedir(d);
-  std::sort(names.begin(), names.end());
-  for (const std::string& n : names)
-    if (std::remove((dir + "/" + n).c_str()) == 0) removed.push_back(n);
-  return removed;
-}
+// Every NAME.tmp.PID left in a case's folder once its step is over is a
+// partial output (one child per folder): removed and named in the step's record.
+json partial_outputs_removed(const std::string& dir) { return json(remove_partial_outputs(dir)); }
 
 // The first line of a child's standard error (what a full disk says).
 std::string first_line(const std::string& text) { return text.substr(0, std::min(text.find('\n'), size_t{300})); }
@@ -189,7 +174,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   for (const std::string& stale : {mesh, mesh_report, dir + "/verify.json"}) std::remove(stale.c_str());
   const ChildResult meshed = run_child(argv, limits);
   rec["mesh"] = step_record(meshed, argv);
-  if (json removed = remove_partial_outputs(dir); !removed.empty()) rec["mesh"]["partial_outputs_removed"] = removed;
+  if (json removed = partial_outputs_removed(dir); !removed.empty()) rec["mesh"]["partial_outputs_removed"] = removed;
   if (json r = read_json_file(mesh_report); !r.is_null()) {
     rec["mesh"]["report"] = r;
     if (r.contains("status") && r["status"] == "budget_exhausted") rec["mesh"]["outcome"] = "budget_exhausted";
@@ -218,7 +203,7 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   const std::vector<std::string> vargv = {ctx.delpsc_binary, "verify", input, mesh, "--json", verify_json};
   const ChildResult verified = run_child(vargv, limits);
   rec["verify"] = step_record(verified, vargv);
-  if (json removed = remove_partial_outputs(dir); !removed.empty()) rec["verify"]["partial_outputs_removed"] = removed;
+  if (json removed = partial_outputs_removed(dir); !removed.empty()) rec["verify"]["partial_outputs_removed"] = removed;
   json checks = json::object();
   if (json v = read_json_file(verify_json); !v.is_null() && v.contains("checks")) {
     for (const json& check : v["checks"]) {

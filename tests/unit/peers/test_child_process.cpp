@@ -1,4 +1,5 @@
 #include <csignal>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,12 @@ TEST(ChildProcess, CapturesExitCodeAndOutput) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.out, "hello\n");
   EXPECT_EQ(r.err, "oops\n");
+}
+
+// The pid names the child's leftovers (NAME.tmp.PID, psc/atomic_file.h).
+TEST(ChildProcess, ReportsItsProcessId) {
+  const ChildResult r = run_child({"sh", "-c", "echo $$"});
+  EXPECT_EQ(r.out, std::to_string(r.pid) + "\n");
 }
 
 TEST(ChildProcess, AHangIsKilledAtTheLimit) {

@@ -193,5 +193,21 @@ TEST(Faults, FuzzChildKilledBySignalIsRecordedAndTheReportCompletes) {
   expect_survived(root + "/night", "plain-coarse", /*faulty_meshes=*/true);
 }
 
+// A `delpsc fuzz` campaign's child killed by SIGXFSZ while it writes its
+// counterexample (genus at half the diagonal fails certify; a 32 KB file-size
+// limit, its .psc.json is far larger): the campaign removes the NAME.tmp.PID
+// the child left in --out, says so, and counts the case as a failure.
+TEST(Faults, FuzzCampaignChildKilledWhileWritingLeavesNoPartialOutput) {
+  const std::string root = fresh_dir("fault-fuzz-write");
+  const std::string out = root + "/regression";
+  const auto r = testing::run_command("ulimit -f 64; " + std::string(DELPSC_BINARY) +
+                                      " fuzz --minutes 0.02 --jobs 1 --families genus --halvings 0 --certify-halvings 0 "
+                                      "--lambda-rel 0.5 --no-manifest --out " + out);
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("signal " + std::to_string(SIGXFSZ)), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("removed its partial output " + out + "/fuzz-certify-genus-"), std::string::npos) << r.err;
+  for (const std::string& name : files_in(out)) EXPECT_EQ(name.find(".tmp."), std::string::npos) << "partial output left: " << name;
+}
+
 }  // namespace
 }  // namespace delpsc
