@@ -15,24 +15,14 @@
 #include <stdexcept>
 #include <thread>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define DELPSC_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define DELPSC_ASAN 1
-#endif
-#endif
+#include "harness/sanitized_build.h"
 
 extern char** environ;
 
 namespace delpsc {
 namespace {
 
-#ifdef DELPSC_ASAN
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
+constexpr bool kAsan = kSanitizedBuild;
 
 // The environment of a child under a memory limit in an ASan build: ours,
 // with ASAN_OPTIONS extended by the limit (built before fork: the child may

@@ -17,6 +17,7 @@
 
 #include "fuzz/counterexample.h"
 #include "fuzz/fuzz.h"
+#include "harness/sanitized_build.h"
 
 namespace delpsc {
 namespace {
@@ -127,7 +128,7 @@ FuzzOptions quick_options() {
   o.lambda_rel = 0.25;
   o.halvings = 1;
   o.max_vertices = 40000;
-  o.time_limit_s = 30;
+  o.time_limit_s = 30 * kSanitizerSlowdown;  // thin-slab s208 took ~30 s under ASan
   return o;
 }
 
