@@ -7,13 +7,16 @@
 # tests/fuzz_readers) into build-asan/ and runs the unit and property labels
 # under it. Any sanitizer report (ASan, LeakSanitizer, UBSan) ends its test
 # with a failure. BUILD_DIR overrides the folder.
+# --sanitize-ci: the part .ci/run affords (DEVELOPERS.md): builds only the
+# target sanitize_ci (delpsc, the psc, cli and report unit tests, fuzz_replay
+# and the harnesses) into the same tree and runs its label, sanitize_ci.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sanitize=0
-if [ "${1:-}" = "--sanitize" ]; then
-  sanitize=1
-  shift
-fi
+case "${1:-}" in
+  --sanitize) sanitize=1; shift ;;
+  --sanitize-ci) sanitize=ci; shift ;;
+esac
 bash scripts/setup.sh
 if [ "$sanitize" = 0 ]; then
   bash scripts/build.sh
@@ -23,6 +26,12 @@ if [ "$sanitize" = 0 ]; then
 fi
 
 BUILD_DIR=${BUILD_DIR:-build-asan}
+if [ "$sanitize" = ci ]; then
+  bash scripts/build-sanitize.sh "$BUILD_DIR" --target sanitize_ci
+  source scripts/sanitizer/env.sh
+  cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L sanitize_ci "$@"
+  exit
+fi
 bash scripts/build-sanitize.sh "$BUILD_DIR"
 source scripts/sanitizer/env.sh
 # The corpus, slow and slurm labels are wall-clock-heavy runs of the same code

@@ -17,6 +17,14 @@ function(delpsc_add_gtest name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The sanitizer stage of .ci/run (`scripts/test.sh --sanitize-ci`, DEVELOPERS.md):
+# the reader, psc, cli and report unit tests and the fuzz harnesses (which
+# tests/fuzz_readers adds), built alone (target sanitize_ci) and run by their
+# label sanitize_ci. The whole unit and property labels under the sanitizers
+# are `scripts/test.sh --sanitize`.
+add_custom_target(sanitize_ci)
+add_dependencies(sanitize_ci delpsc psc_tests cli_tests reports_tests fuzz_replay)
+
 foreach(suite unit/psc unit/cli unit/peers unit/reports unit/verify unit/mesher unit/generators unit/certify property slurm fuzz_readers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
     add_subdirectory(${suite})
