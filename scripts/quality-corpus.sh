@@ -11,30 +11,7 @@ BIN=${1:-$ROOT/build}/cli/delpsc
 OUT=${2:-$(mktemp -d)}
 ONLY=${3:-}
 mkdir -p "$OUT"
-python3 - "$ROOT/corpus/manifest.json" "$ROOT/data/cgal" "$ONLY" > "$OUT/runs.txt" <<'PY'
-import json, sys
-manifest, cad, only = sys.argv[1:4]
-m = json.load(open(manifest))
-defaults = m.get("defaults", {})
-wanted = set(only.split(",")) if only else None
-for c in m["cases"]:
-    if "regression" in c.get("tags", []) or c.get("mesh_command"):
-        continue
-    if wanted and c["name"] not in wanted:
-        continue
-    s = c["source"]
-    if "cad" in s:
-        src = "cad " + f"{cad}/{s['cad']}"
-    else:
-        sets = " ".join(f"--set {k}={v}" for k, v in s.get("set", {}).items())
-        src = "gen " + f"{s['generator']} --seed {s.get('seed', 1)} {sets}".strip()
-    for p in c["params"]:
-        if p.get("surface_only"):
-            continue
-        limit = p.get("time_limit_s", defaults.get("time_limit_s", 240))
-        rho = p.get("rho", defaults.get("rho", 2.0))
-        print(c["name"], p["name"], p["lambda_rel"], rho, limit, src)
-PY
+python3 "$ROOT/scripts/corpus-runs.py" "$ROOT/corpus/manifest.json" "$ROOT/data/cgal" "$ONLY" > "$OUT/runs.txt"
 printf '%-20s %-7s %9s %9s %8s %8s\n' case params vertices mindih '<1deg %' seconds
 below=()
 while read -r name pname lrel rho limit kind rest; do

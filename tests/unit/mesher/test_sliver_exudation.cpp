@@ -11,7 +11,7 @@
 #include "mesher/tet_quality.h"
 #include "mesher_test_helpers.h"
 #include "psc/import_surface.h"
-#include "verify/verify.h"
+#include "verify_checks.h"
 
 namespace delpsc::testing {
 namespace {
@@ -50,11 +50,7 @@ TEST(SliverExudation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
     if (plain.mesh.weights[i] > 0) {
       EXPECT_EQ(plain.mesh.weights[i], exuded.mesh.weights[i]) << i;
     }
-  VerifyOptions o;
-  o.checks = {"tbp", "topology"};
-  const VerifyReport r = verify_mesh(psc, exuded.mesh, o);
-  for (const auto& c : r.checks)
-    EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << (c.findings.empty() ? "" : c.findings[0].message);
+  expect_checks_pass(psc, exuded.mesh, {"tbp", "topology"});
 }
 
 TEST(SliverExudation, Deterministic) {

@@ -11,7 +11,7 @@
 #include "mesher/tet_quality.h"
 #include "mesher_test_helpers.h"
 #include "psc/import_surface.h"
-#include "verify/verify.h"
+#include "verify_checks.h"
 
 namespace delpsc::testing {
 namespace {
@@ -75,11 +75,7 @@ TEST(SliverRelocation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
   // to take it along).
   EXPECT_GT(min_dihedral_with_volume_point(moved.mesh), min_dihedral_with_volume_point(plain.mesh));
   EXPECT_LT(below(moved.mesh, 5), below(plain.mesh, 5));
-  VerifyOptions o;
-  o.checks = {"vertices", "tbp", "topology"};
-  const VerifyReport r = verify_mesh(psc, moved.mesh, o);
-  for (const auto& c : r.checks)
-    EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << (c.findings.empty() ? "" : c.findings[0].message);
+  expect_checks_pass(psc, moved.mesh, {"vertices", "tbp", "topology"});
 }
 
 TEST(SliverRelocation, Deterministic) {

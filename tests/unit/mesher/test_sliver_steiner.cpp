@@ -10,7 +10,7 @@
 
 #include "generators/generators.h"
 #include "mesher_test_helpers.h"
-#include "verify/verify.h"
+#include "verify_checks.h"
 
 namespace delpsc::testing {
 namespace {
@@ -49,11 +49,7 @@ TEST(SliverSteiner, ConeApexSliverGoesWithTheSurfaceKept) {
   long plain_volume_points = 0;
   for (int d : plain.mesh.point_dimension) plain_volume_points += d == 3;
   EXPECT_EQ(steiner.mesh.points.size() - plain.mesh.points.size(), volume_points - plain_volume_points);
-  VerifyOptions o;
-  o.checks = {"vertices", "tbp", "topology"};
-  const VerifyReport r = verify_mesh(cone, steiner.mesh, o);
-  for (const auto& c : r.checks)
-    EXPECT_EQ(c.status, CheckStatus::Pass) << c.name << ": " << (c.findings.empty() ? "" : c.findings[0].message);
+  expect_checks_pass(cone, steiner.mesh, {"vertices", "tbp", "topology"});
 }
 
 TEST(SliverSteiner, Deterministic) {
