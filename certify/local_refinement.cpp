@@ -1,19 +1,16 @@
 #include "certify/local_refinement.h"
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
+#include "mesher/polyline.h"
 #include "mesher/size_zones.h"
 
 namespace delpsc {
 namespace {
 
+using mesher::distance;
 using mesher::zone_lambda;
-
-double distance(const Point3& a, const Point3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
 
 // The input points of an element named "patch:3" (corner, curve, patch,
 // volume: the patches bounding it); none for another name.

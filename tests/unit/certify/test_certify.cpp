@@ -2,7 +2,6 @@
 // and the command line around them.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -10,6 +9,7 @@
 #include "certify/certificate.h"
 #include "certify/certify.h"
 #include "certify/local_refinement.h"
+#include "mesher/polyline.h"
 #include "certify/sha256.h"
 #include "psc/errors.h"
 #include "psc/mesh_io.h"
@@ -110,11 +110,7 @@ TEST(Certify, NotCertifiedNamesTheFailures) {
   EXPECT_NE(r.message.find("quality: dihedral-below-threshold on volume:0"), std::string::npos) << r.message;
 }
 
-double dist(const Point3& a, const Point3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
-
-bool in_zone(const SizeZone& z, const Point3& p) { return dist(z.centre, p) <= z.radius; }
+bool in_zone(const SizeZone& z, const Point3& p) { return mesher::distance(z.centre, p) <= z.radius; }
 
 VerifyReport failing(const std::string& check, const Finding& f) {
   VerifyReport r;

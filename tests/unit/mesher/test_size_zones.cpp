@@ -6,15 +6,12 @@
 #include <cmath>
 
 #include "generators/generators.h"
+#include "mesher/polyline.h"
 #include "mesher/size_zones.h"
 #include "psc/errors.h"
 
 namespace delpsc::mesher {
 namespace {
-
-double dist(const Point3& a, const Point3& b) {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-}
 
 TEST(SizeZones, TheSmallestLambdaOfTheZonesContainingAPoint) {
   const std::vector<SizeZone> zones{{{0, 0, 0}, 1, 0.5}, {{0.5, 0, 0}, 1, 0.25}};
@@ -27,7 +24,7 @@ TEST(SizeZones, TheSmallestLambdaOfTheZonesContainingAPoint) {
 
 int points_within(const StratifiedMesh& m, const Point3& c, double r) {
   int n = 0;
-  for (const Point3& p : m.points) n += dist(p, c) <= r;
+  for (const Point3& p : m.points) n += distance(p, c) <= r;
   return n;
 }
 
