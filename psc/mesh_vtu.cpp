@@ -113,6 +113,71 @@ void require_vtu_arrays_match(vtkXMLUnstructuredGridReader& reader, const std::s
   }
 }
 
+// The types vtkXMLDataElement knows; anything else makes VTK's CreateArray
+// return null, which VTK 9.1 dereferences for a <FieldData> array.
+bool known_vtk_type(const char* type) {
+  static const char* const known[] = {"Int8",  "UInt8",  "Int16",   "UInt16",  "Int32",  "UInt32",
+                                      "Int64", "UInt64", "Float32", "Float64", "String", "Bit"};
+  for (const char* k : known)
+    if (std::strcmp(type, k) == 0) return true;
+  return false;
+}
+
+// Why VTK 9.1 cannot read this array safely, or "" when it can: an unknown
+// or missing type (null array, SEGV in ReadXMLInformation: the vtu fuzz
+// harness), String bytes in binary or appended form (read unchecked: SEGV
+// in ReadArrayValues), a component count below one (VTK sizes a vector
+// from it) or above kMaxComponents.
+std::string unreadable_array(vtkXMLDataElement& array) {
+  constexpr long long kMaxComponents = 1 << 16;
+  const char* type = array.GetAttribute("type");
+  if (!type) return "has no type";
+  if (!known_vtk_type(type)) return std::string("has the unknown type '") + type + "'";
+  const char* format = array.GetAttribute("format");
+  if (std::strcmp(type, "String") == 0 && (!format || std::strcmp(format, "ascii") != 0))
+    return "is a String array not in ascii format (VTK 9.1 reads its bytes unchecked)";
+  if (const char* components = array.GetAttribute("NumberOfComponents")) {
+    char* end = nullptr;
+    const long long n = std::strtoll(components, &end, 10);
+    if (end == components || n < 1 || n > kMaxComponents)
+      return std::string("has NumberOfComponents '") + components + "' (1 to " + std::to_string(kMaxComponents) + ")";
+  }
+  return "";
+}
+
+// The arrays of a .vtu as VTK's own XML parser sees them, checked before
+// VTK's reader builds anything from them. `where` names the element for
+// the message: piece:N, then the section and the array's name or position.
+void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const std::string& path) {
+  int piece = 0;
+  for (int i = 0; i < element.GetNumberOfNestedElements(); ++i) {
+    vtkXMLDataElement* nested = element.GetNestedElement(i);
+    const std::string name = nested->GetName();
+    if (name == "Piece") {
+      check_arrays_in(*nested, "piece:" + std::to_string(piece++), path);
+    } else if (name == "DataArray" || name == "Array") {
+      const std::string why = unreadable_array(*nested);
+      if (why.empty()) continue;
+      const char* array = nested->GetAttribute("Name");
+      const std::string label = (where.empty() ? "" : where + " ") + "<" + element.GetName() + "> array " +
+                                (array ? std::string("'") + array + "'" : std::to_string(i));
+      throw InputError("vtu-array-type", label, path + ": " + label + " " + why + " [vtu-array-type]");
+    } else {
+      check_arrays_in(*nested, where, path);
+    }
+  }
+}
+
+void require_vtu_arrays_readable(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary);
+  vtkNew<vtkXMLDataParser> parser;
+  vtkNew<ErrorCatcher> errors;
+  parser->AddObserver(vtkCommand::ErrorEvent, errors);
+  parser->SetStream(&stream);
+  if (!parser->Parse() || !parser->GetRootElement()) return;  // the reader says what is wrong
+  check_arrays_in(*parser->GetRootElement(), "", path);
+}
+
 vtkSmartPointer<vtkIntArray> int_array(const char* name, vtkIdType n) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
   a->SetName(name);
@@ -197,6 +262,7 @@ StratifiedMesh read_vtu(const std::string& path) {
       throw InputError("file-empty", path, path + ": the file is empty");
   }
   require_vtu_counts_fit(path);
+  require_vtu_arrays_readable(path);
   vtkNew<vtkXMLUnstructuredGridReader> reader;
   vtkNew<ErrorCatcher> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -233,6 +299,9 @@ StratifiedMesh read_vtu(const std::string& path) {
   auto* cdim = grid->GetCellData()->GetArray("dimension");
   auto* element = grid->GetCellData()->GetArray("element");
   auto* trusted = grid->GetFieldData() ? grid->GetFieldData()->GetArray("labels_trusted") : nullptr;
+  if (trusted && trusted->GetNumberOfTuples() < 1)
+    throw InputError("vtu-array-type", "<FieldData> array 'labels_trusted'",
+                     path + ": <FieldData> array 'labels_trusted' has no value [vtu-array-type]");
   mesh.labels_trusted = cdim != nullptr && element != nullptr && (!trusted || trusted->GetTuple1(0) != 0);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {

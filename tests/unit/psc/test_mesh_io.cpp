@@ -206,6 +206,56 @@ TEST(MeshIo, VtuArraysVtkWouldMisreadAreRefused) {
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());  // the untouched file still reads
 }
 
+// VTK 9.1 dereferences a null array for a <FieldData> array of unknown or no
+// type (the vtu fuzz harness), reads String bytes unchecked in binary form,
+// and sizes a vector from a negative component count; delpsc read past a
+// labels_trusted without a value.
+TEST(MeshIo, VtuArraysVtkCannotReadSafelyAreRefused) {
+  const std::string good = temp_path("types.vtu");
+  write_mesh(small_mesh(), good);
+  const std::string text = slurp(good);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string bad = text;
+    const size_t at = bad.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) bad.replace(at, from.size(), to);
+    return bad;
+  };
+  const std::string trusted = "type=\"Int32\" Name=\"labels_trusted\" NumberOfTuples=\"1\"";
+  const struct {
+    std::string name, text, says;
+  } cases[] = {
+      {"field-type.vtu", replaced(trusted, "type=\"IntDataArray32\" Name=\"labels_trusted\" NumberOfTuples=\"1\""),
+       "<FieldData> array 'labels_trusted' has the unknown type 'IntDataArray32'"},
+      {"field-no-type.vtu", replaced(trusted, "Name=\"labels_trusted\" NumberOfTuples=\"1\""),
+       "<FieldData> array 'labels_trusted' has no type"},
+      {"field-string.vtu", replaced(trusted, "type=\"String\" Name=\"labels_trusted\" NumberOfTuples=\"1\""),
+       "<FieldData> array 'labels_trusted' is a String array not in ascii format"},
+      {"field-no-value.vtu", replaced(trusted, "type=\"Int32\" Name=\"labels_trusted\""),
+       "<FieldData> array 'labels_trusted' has no value"},
+      {"point-string.vtu", replaced("type=\"Float64\" Name=\"weight\"", "type=\"String\" Name=\"weight\""),
+       "piece:0 <PointData> array 'weight' is a String array"},
+      {"point-components.vtu",
+       replaced("type=\"Float64\" Name=\"weight\"", "type=\"Float64\" NumberOfComponents=\"-3\" Name=\"weight\""),
+       "piece:0 <PointData> array 'weight' has NumberOfComponents '-3'"},
+      {"cell-type.vtu", replaced("type=\"Int32\" Name=\"element\"", "type=\"Int33\" Name=\"element\""),
+       "piece:0 <CellData> array 'element' has the unknown type 'Int33'"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = temp_path(c.name);
+    std::ofstream(path, std::ios::binary) << c.text;
+    try {
+      read_mesh(path);
+      ADD_FAILURE() << c.name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.rule(), "vtu-array-type") << c.name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find("[vtu-array-type]"), std::string::npos) << c.name << ": " << e.what();
+    }
+  }
+  EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
+}
+
 TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
   const std::string path = temp_path("out.stl");
   EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
