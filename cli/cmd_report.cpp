@@ -6,11 +6,13 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "psc/atomic_file.h"
 #include "psc/errors.h"
 #include "reports/manifest.h"
 #include "reports/history.h"
 #include "reports/report.h"
 #include "reports/run_files.h"
+#include "reports/shard_costs.h"
 #include "reports/slurm.h"
 
 namespace delpsc::cli {
@@ -60,7 +62,23 @@ std::vector<std::string> shard_args(const ReportArgs& a) {
   if (!a.options.tags.empty()) out.insert(out.end(), {"--tags", joined(a.options.tags)});
   if (!a.options.cases.empty()) out.insert(out.end(), {"--cases", joined(a.options.cases)});
   if (a.no_pictures) out.push_back("--no-pictures");
+  if (!a.options.shard_costs.empty()) out.insert(out.end(), {"--shard-costs", a.options.shard_costs});
   return out;
+}
+
+// The run times the shards balance by: --shard-costs, else the history of
+// the folder the night goes into, copied to OUT/slurm/costs.json so that
+// every task reads the same costs (a partition from differing files would
+// lose or repeat cases). "" when there is none: every n-th case.
+std::string frozen_shard_costs(const ReportOptions& options) {
+  const std::string source =
+      options.shard_costs.empty() ? night_place(options.out_dir).parent + "/history.json" : options.shard_costs;
+  if (options.shard_costs.empty() && read_json_file(source).is_null()) return "";
+  read_run_costs(source);  // refuses a file of the wrong kind, naming it, before anything is submitted
+  const std::string frozen = options.out_dir + "/slurm/costs.json";
+  make_dirs(options.out_dir + "/slurm");
+  write_text_atomically(frozen, read_json_file(source).dump() + "\n");
+  return frozen;
 }
 
 int run_slurm_command(ReportArgs args) {
@@ -73,6 +91,7 @@ int run_slurm_command(ReportArgs args) {
   job.out_dir = args.options.out_dir;
   job.delpsc_binary = self_executable();
   job.cpus_per_task = args.options.jobs;
+  args.options.shard_costs = frozen_shard_costs(args.options);
   job.shard_args = shard_args(args);
   const SlurmSubmitted s = submit_slurm_report(job);
   std::cout << "report: submitted shard array " << s.array_job << " (" << job.tasks << " tasks) and merge job "
@@ -112,6 +131,9 @@ void add_report_command(CLI::App& app, Action& action) {
   sub->add_option("--cases", args->options.cases, "run only these cases, by name")->delimiter(',');
   sub->add_option("--shard", args->shard, "run slice i of n (i/n), for job arrays; join with 'report merge'")
       ->capture_default_str();
+  sub->add_option("--shard-costs", args->options.shard_costs,
+                  "with --shard: balance the slices by the run times in this history.json or results.json "
+                  "(--slurm uses the history beside -o)");
   sub->add_option("--fuzz-minutes", args->options.fuzz_minutes, "add a fuzzing campaign of this length")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1440.0));

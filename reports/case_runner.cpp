@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -247,17 +248,27 @@ json run_case(const CorpusCase& c, const ParamSet& p, const RunContext& ctx) {
   rec["expectations"] = expectations;
   const ExpectedFailure expected = expected_failure(c, p, input);
   if (!expected.checks.empty()) rec["expected_to_fail"] = {{"checks", expected.checks}, {"case_json", expected.case_json}};
-  if (ctx.render) rec["pictures"] = render_pictures(mesh, dir, ctx, has_tets);
+  if (ctx.render) {
+    const auto start = std::chrono::steady_clock::now();
+    rec["pictures"] = render_pictures(mesh, dir, ctx, has_tets);
+    rec["render"] = {{"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  }
 
   const std::string verify_outcome = rec["verify"]["outcome"];
   if (verify_outcome == "crash" || verify_outcome == "timeout" || verify_outcome == "out_of_memory")
     return finish(verify_outcome, "the checker " + verified.describe());
   if (verify_outcome != "ok" && verify_outcome != "failed" && verify_outcome != "undecided")
     return finish("error", "the checker " + verified.describe() + ": " + verified.err.substr(0, 300));
-  const std::string verdict = expectation_verdict(unmet, expected);
+  bool still_failing = false;  // an expected check failing outside must_pass
+  for (const std::string& check : expected.checks)
+    still_failing = still_failing || (check == "mesh" ? mesh_outcome != "ok"
+                                                      : checks.contains(check) && checks[check]["status"] == "fail");
+  const std::string verdict = expectation_verdict(unmet, expected, still_failing);
   if (verdict == "fail" && unmet.empty())
     return finish(verdict, "an open regression case passes: set \"status\": \"fixed\" in " + expected.case_json);
-  if (verdict == "xfail") return finish(verdict, "expected failure (open in " + expected.case_json + ")");
+  if (verdict == "xfail") return finish(verdict, "expected failure (recorded in " + expected.case_json + ")");
+  if (!expected.checks.empty())
+    return finish(verdict, "its recorded failure of terminates is judged by `delpsc fuzz --replay " + expected.case_json + "`");
   return finish(verdict, "");
 }
 

@@ -30,7 +30,7 @@ ExpectedFailure expected_failure(const CorpusCase& c, const ParamSet& p, const s
     if (about_topology && p.lambda_rel == finest)
       out.checks.insert(out.checks.end(), {"topology", "tbp"});
     if (property == "t1-t2") out.checks.insert(out.checks.end(), {"vertices", "manifold", "boundary"});
-    if (property == "terminates") out.checks.push_back("mesh");
+    if (property == "terminates") out.checks.push_back("mesh"), out.judged_here = false;
   }
   std::sort(out.checks.begin(), out.checks.end());
   out.checks.erase(std::unique(out.checks.begin(), out.checks.end()), out.checks.end());
@@ -39,8 +39,12 @@ ExpectedFailure expected_failure(const CorpusCase& c, const ParamSet& p, const s
 }
 
 std::string expectation_verdict(const std::vector<std::pair<std::string, std::string>>& unmet,
-                                const ExpectedFailure& expected) {
-  if (unmet.empty()) return expected.checks.empty() ? "pass" : "fail";  // an open case that passes: mark it fixed
+                                const ExpectedFailure& expected, bool still_failing) {
+  if (unmet.empty()) {
+    if (expected.checks.empty()) return "pass";
+    if (still_failing) return "xfail";
+    return expected.judged_here ? "fail" : "pass";  // fail: an open case that passes must be marked fixed
+  }
   const auto is_expected = [&](const std::string& check) {
     return std::find(expected.checks.begin(), expected.checks.end(), check) != expected.checks.end();
   };

@@ -22,6 +22,7 @@
 #include "reports/run_files.h"
 #include "reports/case_runner.h"
 #include "reports/history.h"
+#include "reports/shard_costs.h"
 #include "reports/html_report.h"
 #include "reports/manifest.h"
 
@@ -104,7 +105,10 @@ json run_report(const ReportOptions& options) {
   if (options.out_dir.empty()) throw InputError("report-output", "-o", "the report needs an output folder (-o DIR)");
   if (options.jobs < 1) throw InputError("report-jobs", "--jobs", "--jobs must be at least 1");
   const Manifest manifest = read_manifest(options.manifest);
-  std::vector<CorpusCase> cases = select_cases(manifest, options.tags, options.shard);
+  std::vector<CorpusCase> cases =
+      options.shard_costs.empty()
+          ? select_cases(manifest, options.tags, options.shard)
+          : balanced_slice(select_cases(manifest, options.tags), options.shard, read_run_costs(options.shard_costs));
   if (!options.cases.empty()) {
     std::vector<CorpusCase> named;
     for (const std::string& name : options.cases) {
@@ -153,7 +157,8 @@ json run_report(const ReportOptions& options) {
                    {{"manifest", options.manifest},
                     {"tags", options.tags},
                     {"cases", options.cases},
-                    {"shard", std::to_string(options.shard[0]) + "/" + std::to_string(options.shard[1])}}},
+                    {"shard", std::to_string(options.shard[0]) + "/" + std::to_string(options.shard[1])},
+                    {"shard_costs", options.shard_costs}}},
                   {"cases", records}};
   if (options.fuzz_minutes > 0) {
     // The campaign prints its figures (cases, cases per minute, failures by

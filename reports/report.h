@@ -17,6 +17,7 @@ struct ReportOptions {
   std::vector<std::string> tags;        // empty = every case
   std::vector<std::string> cases;       // by name; empty = every case (after tags)
   std::array<int, 2> shard{1, 1};       // this slice of n
+  std::string shard_costs;              // history.json or results.json: slices balanced by its times
   double fuzz_minutes = 0;              // > 0: a `delpsc fuzz` campaign joins the report
   bool render = true;
   int jobs = 2;                         // cases run at once

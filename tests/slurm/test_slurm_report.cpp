@@ -71,6 +71,16 @@ TEST_F(SlurmReport, FourShardsMergeToTheLocalVerdicts) {
   EXPECT_EQ(counts(page), counts(local_page));
   // The merged night joined the history beside it.
   EXPECT_EQ(json::parse(testing::slurp(work + "/slurm/history.json"))["nights"].size(), 1u);
+
+  // The next night's shards are balanced by that history, frozen at submission.
+  const auto next = testing::run_command(std::string(DELPSC_BINARY) + " report --slurm 4 --jobs 1 --wait --sbatch-args \"--time=10:00 --nice=0\"" +
+                                         kSelection + " -o " + work + "/slurm/night2");
+  ASSERT_EQ(next.exit_code, local.exit_code) << next.out << next.err;
+  EXPECT_EQ(verdicts(work + "/slurm/night2"), want);
+  for (int i = 1; i <= 4; ++i) {
+    const json part = json::parse(testing::slurp(work + "/slurm/night2/shards/" + std::to_string(i) + "/results.json"));
+    EXPECT_EQ(part["selection"]["shard_costs"], work + "/slurm/night2/slurm/costs.json");
+  }
 }
 
 }  // namespace

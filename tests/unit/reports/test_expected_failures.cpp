@@ -54,6 +54,19 @@ TEST(ExpectedFailures, Verdicts) {
   EXPECT_EQ(expectation_verdict({{"tbp", "fail"}, {"manifold", "fail"}}, tbp), "fail");  // a new failure
   EXPECT_EQ(expectation_verdict({{"tbp", "fail"}, {"manifold", "undecided"}}, tbp), "undecided");
   EXPECT_EQ(expectation_verdict({}, tbp), "fail");  // an open case that passes must be marked fixed
+  EXPECT_EQ(expectation_verdict({}, tbp, true), "xfail");  // tbp fails as recorded, outside must_pass
+}
+
+// The report meshes with the manifest's budgets, not the case's: it cannot
+// tell that a terminates case is fixed, only that it still fails.
+TEST(ExpectedFailures, TerminatesIsJudgedByTheReplayNotTheReport) {
+  const CorpusCase c = regression_case();
+  const ExpectedFailure open = expected_failure(c, c.params[0], kept_case("terminates", "open"));
+  EXPECT_EQ(open.checks, std::vector<std::string>{"mesh"});
+  EXPECT_FALSE(open.judged_here);
+  EXPECT_EQ(expectation_verdict({}, open), "pass");
+  EXPECT_EQ(expectation_verdict({{"mesh", "timeout"}}, open), "xfail");
+  EXPECT_TRUE(expected_failure(c, c.params[1], kept_case("homeomorphic", "open")).judged_here);
 }
 
 }  // namespace

@@ -91,6 +91,19 @@ TEST(Report, ShardsMergeIntoTheWholeReport) {
   const json history = json::parse(testing::slurp(root + "/history.json"));
   ASSERT_EQ(history["nights"].size(), 1u);
   EXPECT_EQ(history["nights"][0]["night"], "all");
+
+  // Balanced by the merged night's times, the slices still cover every run once.
+  for (int i = 1; i <= 2; ++i) {
+    ReportOptions o = test_options(root + "/costed" + std::to_string(i));
+    o.shard = {i, 2};
+    o.tags = {"smoke"};
+    o.shard_costs = root + "/all/results.json";
+    const json part = run_report(o);
+    EXPECT_EQ(part["selection"]["shard_costs"], o.shard_costs);
+  }
+  const json costed = merge_reports({root + "/costed1", root + "/costed2"}, root + "/costed");
+  ASSERT_EQ(costed["cases"].size(), merged["cases"].size());
+  for (size_t k = 0; k < merged["cases"].size(); ++k) EXPECT_EQ(costed["cases"][k]["id"], merged["cases"][k]["id"]);
 }
 
 }  // namespace
