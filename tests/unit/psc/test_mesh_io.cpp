@@ -158,6 +158,20 @@ TEST(MeshIo, TruncatedVtuIsRejected) {
   EXPECT_THROW(read_mesh(cut), InputError);
 }
 
+// Writes `text` to NAME and expects read_mesh to refuse it by `rule`, saying `says`.
+void expect_refused(const std::string& name, const std::string& text, const std::string& rule, const std::string& says) {
+  const std::string path = temp_path(name);
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    read_mesh(path);
+    ADD_FAILURE() << name << " accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.rule(), rule) << name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find("[" + rule + "]"), std::string::npos) << name << ": " << e.what();
+  }
+}
+
 // The DataArray element named `name` inside `section` (e.g. "<CellData>"), with its line's indent.
 std::string data_array(const std::string& text, const std::string& section, const std::string& name) {
   const size_t in = text.find(section);
@@ -191,18 +205,7 @@ TEST(MeshIo, VtuArraysVtkWouldMisreadAreRefused) {
       {"points-twice.vtu", with_copy("<PointData>", "dimension"), "piece:0 <PointData> has two arrays named 'dimension'"},
       {"pieces.vtu", two_pieces, "piece:1 <CellData> has other arrays than piece:0's"},
   };
-  for (const auto& c : cases) {
-    const std::string path = temp_path(c.name);
-    std::ofstream(path, std::ios::binary) << c.text;
-    try {
-      read_mesh(path);
-      ADD_FAILURE() << c.name << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.rule(), "vtu-array-name") << c.name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find("[vtu-array-name]"), std::string::npos) << c.name << ": " << e.what();
-    }
-  }
+  for (const auto& c : cases) expect_refused(c.name, c.text, "vtu-array-name", c.says);
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());  // the untouched file still reads
 }
 
@@ -241,18 +244,7 @@ TEST(MeshIo, VtuArraysVtkCannotReadSafelyAreRefused) {
       {"cell-type.vtu", replaced("type=\"Int32\" Name=\"element\"", "type=\"Int33\" Name=\"element\""),
        "piece:0 <CellData> array 'element' has the unknown type 'Int33'"},
   };
-  for (const auto& c : cases) {
-    const std::string path = temp_path(c.name);
-    std::ofstream(path, std::ios::binary) << c.text;
-    try {
-      read_mesh(path);
-      ADD_FAILURE() << c.name << " accepted";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.rule(), "vtu-array-type") << c.name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
-      EXPECT_NE(std::string(e.what()).find("[vtu-array-type]"), std::string::npos) << c.name << ": " << e.what();
-    }
-  }
+  for (const auto& c : cases) expect_refused(c.name, c.text, "vtu-array-type", c.says);
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
 }
 

@@ -4,15 +4,12 @@
 
 #include "psc/errors.h"
 #include "reports/manifest.h"
+#include "support/temp_dir.h"
 
 namespace delpsc {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::write_temp;
 
 TEST(Manifest, ReadsSourcesParamsAndDefaults) {
   const std::string path = write_temp("m1.json", R"({"format":"delpsc-corpus","version":1,

@@ -6,15 +6,12 @@
 #include "psc/errors.h"
 #include "reports/case_runner.h"
 #include "reports/shard_costs.h"
+#include "support/temp_dir.h"
 
 namespace delpsc {
 namespace {
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using testing::write_temp;
 
 std::vector<CorpusCase> cases_named(int n) {
   std::vector<CorpusCase> out;
