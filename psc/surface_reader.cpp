@@ -168,7 +168,7 @@ PlyHeader check_ply_header(const std::string& path) {
   long long items = 0;
   int properties = 0;  // those CGAL reads (it skips unknown types silently)
   int element_line = 0;
-  std::map<std::string, bool> seen;  // first property of each name in this element
+  std::map<std::string, bool> seen;  // the property names of this element
   auto fail = [&](int number, const std::string& why) {
     throw InputError("ply-syntax", path, path + " line " + std::to_string(number) + ": " + why + " [ply-syntax]");
   };
@@ -223,7 +223,10 @@ PlyHeader check_ply_header(const std::string& path) {
       ++properties;
       header.elements.back().properties.push_back({name, type, ""});
     }
-    if (seen[name]) continue;
+    // CGAL finds a property by name and type but reads the first of that
+    // name, cast to the type: a repeated name of another type is a null
+    // property (UB in PLY_element::assign, found by ply_ascii).
+    if (seen[name]) fail(number, "element " + element + " has a second property named '" + name + "'");
     seen[name] = true;
     const bool vertex = element == "vertex" || element == "vertices";
     if (vertex && (name == "x" || name == "y" || name == "z") &&

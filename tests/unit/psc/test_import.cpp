@@ -150,5 +150,22 @@ TEST(Import, ObjAndPlyReadTheSameCube) {
   }
 }
 
+// CGAL 5.5 finds a PLY property by name and type but reads the first of that
+// name cast to the type: a repeated name was a null property (ply_ascii harness).
+TEST(Import, PlyPropertyNamedTwiceIsRefused) {
+  const std::string path = ::testing::TempDir() + "/twice.ply";
+  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                         "property float z\nproperty uchar red\nproperty short red\nelement face 1\n"
+                         "property list uchar int vertex_indices\nend_header\n0 0 0 1 1\n1 0 0 1 1\n0 1 0 1 1\n3 0 1 2\n";
+  try {
+    import_surface(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.rule(), "ply-syntax");
+    EXPECT_NE(std::string(e.what()).find("line 8: element vertex has a second property named 'red'"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace delpsc
