@@ -178,6 +178,18 @@ void require_vtu_arrays_readable(const std::string& path) {
   check_arrays_in(*parser->GetRootElement(), "", path);
 }
 
+// A cell's point count as its type needs it: VTK takes the counts from the
+// offsets as they are, and a vertex of no points read past its list (found
+// by the vtu harness). Other types are refused by the caller.
+void require_cell_size(int type, vtkIdType points, vtkIdType cell, const std::string& path) {
+  const int needed = type == VTK_VERTEX ? 1 : type == VTK_LINE ? 2 : type == VTK_TRIANGLE ? 3 : type == VTK_TETRA ? 4 : -1;
+  if (needed < 0 || points == needed) return;
+  const std::string where = "cell " + std::to_string(cell);
+  throw InputError("vtu-cell-size", where,
+                   path + ": " + where + " of VTK type " + std::to_string(type) + " has " + std::to_string(points) +
+                       " points; it needs " + std::to_string(needed) + " [vtu-cell-size]");
+}
+
 vtkSmartPointer<vtkIntArray> int_array(const char* name, vtkIdType n) {
   auto a = vtkSmartPointer<vtkIntArray>::New();
   a->SetName(name);
@@ -307,6 +319,7 @@ StratifiedMesh read_vtu(const std::string& path) {
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c) {
     grid->GetCellPoints(c, ids);
     const int id = element ? static_cast<int>(element->GetTuple1(c)) : -1;
+    require_cell_size(grid->GetCellType(c), ids->GetNumberOfIds(), c, path);
     auto v = [&](int k) { return static_cast<int>(ids->GetId(k)); };
     switch (grid->GetCellType(c)) {
       case VTK_VERTEX: mesh.corners.push_back({v(0), id}); break;

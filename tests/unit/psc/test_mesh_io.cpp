@@ -248,6 +248,28 @@ TEST(MeshIo, VtuArraysVtkCannotReadSafelyAreRefused) {
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
 }
 
+// VTK takes a cell's points from the offsets as they are: a vertex of no
+// points made read_vtu read past its list (the vtu fuzz harness).
+TEST(MeshIo, VtuCellWithTheWrongNumberOfPointsIsRefused) {
+  const std::string grid =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "<UnstructuredGrid><Piece NumberOfPoints=\"4\" NumberOfCells=\"3\">\n"
+      "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points>\n"
+      "<Cells><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 0 1 2 0 1 2 3</DataArray>\n"
+      "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">OFFSETS</DataArray>\n"
+      "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">1 5 10</DataArray></Cells>\n"
+      "</Piece></UnstructuredGrid></VTKFile>\n";
+  auto with = [&](const std::string& offsets) {
+    std::string text = grid;
+    return text.replace(text.find("OFFSETS"), 7, offsets);
+  };
+  expect_refused("empty-vertex.vtu", with("0 4 8"), "vtu-cell-size", "cell 0 of VTK type 1 has 0 points; it needs 1");
+  expect_refused("long-triangle.vtu", with("1 5 8"), "vtu-cell-size", "cell 1 of VTK type 5 has 4 points; it needs 3");
+  const std::string good = temp_path("sizes.vtu");
+  std::ofstream(good, std::ios::binary) << with("1 4 8");
+  EXPECT_EQ(read_mesh(good).tets.size(), 1u);
+}
+
 TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
   const std::string path = temp_path("out.stl");
   EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
