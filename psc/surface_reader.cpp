@@ -186,10 +186,18 @@ PlyHeader check_ply_header(const std::string& path) {
     std::istringstream ls(line);
     std::string keyword;
     ls >> keyword;
-    if (number == 2) {
+    // The walk of the lists below reads the body as the header says: a
+    // header without its format would be read one way here and another by
+    // CGAL (an OOM found by ply_ascii).
+    if (number == 1 && keyword != "ply") fail(number, "the first line must be 'ply'");
+    if (keyword == "format") {
       ls >> format;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail(number, "unknown format '" + format + "' (ascii, binary_little_endian or binary_big_endian)");
       header.format = format == "binary_little_endian" ? 1 : format == "binary_big_endian" ? 2 : 0;
     }
+    if ((keyword == "element" || keyword == "property") && format.empty())
+      fail(number, (keyword == "element" ? "an " : "a ") + keyword + " before the format line");
     if (keyword == "end_header") {
       end_element();
       header.body = in.tellg();

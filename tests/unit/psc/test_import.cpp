@@ -150,20 +150,32 @@ TEST(Import, ObjAndPlyReadTheSameCube) {
   }
 }
 
-// CGAL 5.5 finds a PLY property by name and type but reads the first of that
-// name cast to the type: a repeated name was a null property (ply_ascii harness).
-TEST(Import, PlyPropertyNamedTwiceIsRefused) {
-  const std::string path = ::testing::TempDir() + "/twice.ply";
-  std::ofstream(path) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                         "property float z\nproperty uchar red\nproperty short red\nelement face 1\n"
-                         "property list uchar int vertex_indices\nend_header\n0 0 0 1 1\n1 0 0 1 1\n0 1 0 1 1\n3 0 1 2\n";
-  try {
-    import_surface(path);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.rule(), "ply-syntax");
-    EXPECT_NE(std::string(e.what()).find("line 8: element vertex has a second property named 'red'"), std::string::npos)
-        << e.what();
+// PLY headers CGAL 5.5 and delpsc's list walk would read differently (the
+// ply_ascii harness): CGAL reads the first property of a name cast to the
+// type it found by name and type (a null property), and a header without
+// its format line had its body read one way here and another by CGAL (OOM).
+TEST(Import, PlyHeadersReadTwoWaysAreRefused) {
+  const std::string vertex = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string rest = "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const struct {
+    std::string name, text, says;
+  } cases[] = {
+      {"twice.ply", "ply\nformat ascii 1.0\n" + vertex + "property uchar red\nproperty short red\n" + rest,
+       "line 8: element vertex has a second property named 'red'"},
+      {"no-format.ply", "ply\n" + vertex + rest, "line 2: an element before the format line"},
+      {"bad-format.ply", "ply\nformat utf8 1.0\n" + vertex + rest, "line 2: unknown format 'utf8'"},
+      {"no-magic.ply", "comment ply\nformat ascii 1.0\n" + vertex + rest, "line 1: the first line must be 'ply'"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = ::testing::TempDir() + "/" + c.name;
+    std::ofstream(path) << c.text;
+    try {
+      import_surface(path);
+      ADD_FAILURE() << c.name << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.rule(), "ply-syntax") << c.name;
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
+    }
   }
 }
 
