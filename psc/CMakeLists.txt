@@ -16,6 +16,7 @@ add_library(delpsc_psc
   msh_read.cpp
   msh_write.cpp
   mesh_vtu.cpp
+  vtu_binary_header.cpp
   version.cpp
 )
 target_include_directories(delpsc_psc PUBLIC ${PROJECT_SOURCE_DIR})

@@ -28,6 +28,7 @@
 #include "psc/claimed_count.h"
 #include "psc/errors.h"
 #include "psc/mesh_formats.h"
+#include "psc/vtu_binary_header.h"
 
 namespace delpsc {
 namespace {
@@ -148,22 +149,25 @@ std::string unreadable_array(vtkXMLDataElement& array) {
 // The arrays of a .vtu as VTK's own XML parser sees them, checked before
 // VTK's reader builds anything from them. `where` names the element for
 // the message: piece:N, then the section and the array's name or position.
-void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const std::string& path) {
+void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const VtuBinaryLayout& layout) {
   int piece = 0;
   for (int i = 0; i < element.GetNumberOfNestedElements(); ++i) {
     vtkXMLDataElement* nested = element.GetNestedElement(i);
     const std::string name = nested->GetName();
     if (name == "Piece") {
-      check_arrays_in(*nested, "piece:" + std::to_string(piece++), path);
+      check_arrays_in(*nested, "piece:" + std::to_string(piece++), layout);
     } else if (name == "DataArray" || name == "Array") {
-      const std::string why = unreadable_array(*nested);
-      if (why.empty()) continue;
       const char* array = nested->GetAttribute("Name");
       const std::string label = (where.empty() ? "" : where + " ") + "<" + element.GetName() + "> array " +
                                 (array ? std::string("'") + array + "'" : std::to_string(i));
-      throw InputError("vtu-array-type", label, path + ": " + label + " " + why + " [vtu-array-type]");
+      const std::string why = unreadable_array(*nested);
+      if (!why.empty())
+        throw InputError("vtu-array-type", label, layout.path + ": " + label + " " + why + " [vtu-array-type]");
+      const char* format = nested->GetAttribute("format");
+      require_binary_claim_fits(layout, format ? format : "", nested->GetXMLByteIndex(), nested->GetAttribute("offset"),
+                                label);
     } else {
-      check_arrays_in(*nested, where, path);
+      check_arrays_in(*nested, where, layout);
     }
   }
 }
@@ -175,7 +179,23 @@ void require_vtu_arrays_readable(const std::string& path) {
   parser->AddObserver(vtkCommand::ErrorEvent, errors);
   parser->SetStream(&stream);
   if (!parser->Parse() || !parser->GetRootElement()) return;  // the reader says what is wrong
-  check_arrays_in(*parser->GetRootElement(), "", path);
+  vtkXMLDataElement& root = *parser->GetRootElement();
+  auto is = [&](const char* attribute, const char* value) {
+    const char* a = root.GetAttribute(attribute);
+    return a && std::strcmp(a, value) == 0;
+  };
+  VtuBinaryLayout layout;
+  layout.path = path;
+  layout.file_bytes = file_bytes(path);
+  layout.word_bytes = is("header_type", "UInt64") ? 8 : 4;
+  layout.compressed = root.GetAttribute("compressor") != nullptr;
+  layout.big_endian = is("byte_order", "BigEndian");
+  if (vtkXMLDataElement* appended = root.FindNestedElementWithName("AppendedData")) {
+    layout.appended = parser->GetAppendedDataPosition();
+    const char* encoding = appended->GetAttribute("encoding");
+    layout.appended_base64 = encoding && std::strcmp(encoding, "base64") == 0;
+  }
+  check_arrays_in(root, "", layout);
 }
 
 // A cell's point count as its type needs it: VTK takes the counts from the

@@ -7,7 +7,10 @@
 #   bash scripts/fuzz-readers.sh MINUTES [HARNESS...]
 #
 # Builds what it needs in build-asan/ (scripts/build-sanitize.sh; BUILD_DIR
-# overrides). Two harnesses run at once (FUZZ_JOBS). Prints, per harness, the
+# overrides). Two harnesses run at once (FUZZ_JOBS). FUZZ_SEED fixes
+# libFuzzer's seed (default: a new one each run): from the same corpus the
+# same code is then mutated the same way, so a finding comes back on the
+# next run (.ci/run sets it). Prints, per harness, the
 # executions, coverage (libFuzzer's cov: and ft:) and exec/s; exits 1 when a
 # harness found a crash, a leak, a timeout or undefined behaviour: the input is
 # in build-asan/fuzz/NAME/findings/; keep it in tests/fuzz_readers/findings/NAME/
@@ -54,7 +57,7 @@ run() {  # run HARNESS: one libFuzzer run, its log in $out/NAME/log
   case $h in mesh_tiny) max_len=64 timeout=120 ;; vtu | medit | msh) max_len=16384 ;; esac
   seed "$h"
   local status=0
-  nice -n 10 "$BUILD_DIR/tests/fuzz_readers/fuzz_$h" -max_total_time="$seconds" -max_len=$max_len \
+  nice -n 10 "$BUILD_DIR/tests/fuzz_readers/fuzz_$h" -seed="${FUZZ_SEED:-0}" -max_total_time="$seconds" -max_len=$max_len \
     -timeout=$timeout -report_slow_units=$timeout -rss_limit_mb=2560 -print_final_stats=1 -artifact_prefix="$out/$h/findings/" \
     "$out/$h/corpus" >"$out/$h/log" 2>&1 || status=$?
   echo "$status" >"$out/$h/status"

@@ -270,6 +270,26 @@ TEST(MeshIo, VtuCellWithTheWrongNumberOfPointsIsRefused) {
   EXPECT_EQ(read_mesh(good).tets.size(), 1u);
 }
 
+// VTK 9.1 allocates a compressed block of the size its header claims (an
+// OOM found by the vtu harness): a claim the file cannot hold is refused
+// before, for inline and appended arrays alike.
+TEST(MeshIo, VtuBinaryHeaderClaimsAreCheckedAgainstTheFile) {
+  const std::string good = temp_path("claims.vtu");
+  write_mesh(small_mesh(), good);
+  const std::string text = slurp(good);
+  // The weight array's header (one block: 4 words, 24 base64 characters
+  // before its data) made to claim 2^31 blocks of 0x8000 bytes.
+  const std::string weight = data_array(text, "<PointData>", "weight");
+  const size_t start = weight.find_first_not_of(" \n", weight.find('>') + 1);
+  ASSERT_EQ(weight.substr(start, 4), "AQAA");  // one block
+  std::string bad_weight = weight;
+  bad_weight.replace(start, 24, "AAAAgACAAAA4BAAAtwAAAA==");
+  std::string bad = text;
+  bad.replace(bad.find(weight), weight.size(), bad_weight);
+  expect_refused("block-claim.vtu", bad, "claimed-count", "piece:0 <PointData> array 'weight' claims");
+  EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
+}
+
 TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
   const std::string path = temp_path("out.stl");
   EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
