@@ -290,6 +290,22 @@ TEST(MeshIo, VtuBinaryHeaderClaimsAreCheckedAgainstTheFile) {
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
 }
 
+// The same check on appended data (files VTK wrote, raw and base64): the
+// first header after the "_" made to claim billions of blocks.
+TEST(MeshIo, VtuAppendedHeaderClaimsAreChecked) {
+  for (const char* name : {"appended-raw.vtu", "appended-base64-uint64.vtu"}) {
+    const std::string fixture = std::string(DELPSC_FIXTURES) + "/vtu/" + name;
+    EXPECT_EQ(read_mesh(fixture).tets.size(), 249u) << name;
+    std::string text = slurp(fixture);
+    const size_t data = text.find('_', text.find("<AppendedData")) + 1;
+    const bool base64 = std::string(name).find("base64") != std::string::npos;
+    // UInt64 words in base64: 2^32 - 1 blocks, then the block size of 0x8000.
+    if (base64) text.replace(data, 16, "/////wAAAAAAgAAA");
+    else text.replace(data, 4, std::string("\xff\xff\xff\x7f", 4));
+    expect_refused(std::string("bad-") + name, text, "claimed-count", "<FieldData> array 'labels_trusted' claims");
+  }
+}
+
 TEST(MeshIo, UnknownExtensionIsBadInputAndWritesNothing) {
   const std::string path = temp_path("out.stl");
   EXPECT_THROW(write_mesh(small_mesh(), path), InputError);
