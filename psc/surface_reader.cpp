@@ -287,7 +287,13 @@ void check_ply_lists(const std::string& path, const PlyHeader& header) {
         if (in.fail())  // CGAL would size the list from a failed read (0, a clamped or an unset value)
           throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
                            what + ": its length is missing or unreadable [ply-list-length]");
-        const auto at = static_cast<std::uintmax_t>(in.tellg());
+        // tellg fails (and sets failbit) on a stream at its end, which would
+        // end this walk where CGAL reads on (an OOM found by ply_ascii).
+        const std::ios::iostate state = in.rdstate();
+        in.clear();
+        const std::streamoff here = in.tellg();
+        in.clear(state);
+        const std::uintmax_t at = here < 0 ? bytes : static_cast<std::uintmax_t>(here);
         const std::uintmax_t left = bytes > at ? bytes - at : 0;
         std::uintmax_t entry_bytes = 1;  // an ASCII entry is one character at least
         if (header.format != 0) with_ply_type(p.type, [&](auto t) { entry_bytes = sizeof(t); });

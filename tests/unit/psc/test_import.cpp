@@ -165,6 +165,10 @@ TEST(Import, PlyHeadersReadTwoWaysAreRefused) {
       {"no-format.ply", "ply\n" + vertex + rest, "line 2: an element before the format line"},
       {"bad-format.ply", "ply\nformat utf8 1.0\n" + vertex + rest, "line 2: unknown format 'utf8'"},
       {"no-magic.ply", "comment ply\nformat ascii 1.0\n" + vertex + rest, "line 1: the first line must be 'ply'"},
+      {"list-at-end.ply",
+       "ply\nformat ascii 1.0\nelement vertex 8\nproperty uchar green\nproperty list uint int a\n"
+       "property list int short b\nend_header\n0 0",  // the body ends in the middle of item 0, with no newline
+       "list b: its length is missing or unreadable"},
   };
   for (const auto& c : cases) {
     const std::string path = ::testing::TempDir() + "/" + c.name;
@@ -173,7 +177,7 @@ TEST(Import, PlyHeadersReadTwoWaysAreRefused) {
       import_surface(path);
       ADD_FAILURE() << c.name << " accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(e.rule(), "ply-syntax") << c.name;
+      EXPECT_EQ(e.rule(), c.name == "list-at-end.ply" ? "ply-list-length" : "ply-syntax") << c.name;
       EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
     }
   }
