@@ -276,13 +276,21 @@ void check_ply_lists(const std::string& path, const PlyHeader& header) {
   for (const PlyElement& e : header.elements)
     for (long long item = 0; item < e.items; ++item)
       for (const PlyProperty& p : e.properties) {
+        const std::string what = path + " line " + std::to_string(e.line) + ": element " + e.name + " item " +
+                                 std::to_string(item) + (p.size_type.empty() ? ", property " : ", list ") + p.name;
+        // CGAL reads on after a value it cannot read, and sizes the next list
+        // from whatever it then holds (OOM found by ply_ascii): a body the
+        // walk cannot read is refused.
+        auto require_read = [&] {
+          if (in.fail())
+            throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
+                             what + ": the body cannot be read there (malformed or cut short) [ply-list-length]");
+        };
         if (p.size_type.empty()) {
           read(p.type);
-          if (in.fail()) return;  // CGAL stops here too, having allocated nothing
+          require_read();
           continue;
         }
-        const std::string what = path + " line " + std::to_string(e.line) + ": element " + e.name + " item " +
-                                 std::to_string(item) + ", list " + p.name;
         const long double length = read(p.size_type);
         if (in.fail())  // CGAL would size the list from a failed read (0, a clamped or an unset value)
           throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
@@ -303,7 +311,7 @@ void check_ply_lists(const std::string& path, const PlyHeader& header) {
                                std::to_string(left) + " bytes left hold at most " + std::to_string(left / entry_bytes) +
                                " [ply-list-length]");
         for (long long k = 0; k < static_cast<long long>(length) && !in.fail(); ++k) read(p.type);
-        if (in.fail()) return;
+        require_read();
       }
 }
 

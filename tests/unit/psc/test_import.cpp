@@ -169,6 +169,10 @@ TEST(Import, PlyHeadersReadTwoWaysAreRefused) {
        "ply\nformat ascii 1.0\nelement vertex 8\nproperty uchar green\nproperty list uint int a\n"
        "property list int short b\nend_header\n0 0",  // the body ends in the middle of item 0, with no newline
        "list b: its length is missing or unreadable"},
+      {"unreadable-entry.ply",
+       "ply\nformat ascii 1.0\nelement face 1\nproperty list short int v\nelement next 1\nproperty list uint uint w\n"
+       "end_header\n3 0 x 1\n",  // CGAL read on past the 'x' and sized w's list from what it then held
+       "element face item 0, list v: the body cannot be read there"},
   };
   for (const auto& c : cases) {
     const std::string path = ::testing::TempDir() + "/" + c.name;
@@ -177,7 +181,8 @@ TEST(Import, PlyHeadersReadTwoWaysAreRefused) {
       import_surface(path);
       ADD_FAILURE() << c.name << " accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(e.rule(), c.name == "list-at-end.ply" ? "ply-list-length" : "ply-syntax") << c.name;
+      EXPECT_EQ(e.rule(), c.name.find("list") == 0 || c.name.find("unreadable") == 0 ? "ply-list-length" : "ply-syntax")
+          << c.name;
       EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << c.name << ": " << e.what();
     }
   }
