@@ -276,25 +276,25 @@ void check_ply_lists(const std::string& path, const PlyHeader& header) {
   for (const PlyElement& e : header.elements)
     for (long long item = 0; item < e.items; ++item)
       for (const PlyProperty& p : e.properties) {
-        const std::string what = path + " line " + std::to_string(e.line) + ": element " + e.name + " item " +
-                                 std::to_string(item) + (p.size_type.empty() ? ", property " : ", list ") + p.name;
+        // The message is built only when the walk refuses: this loop reads every value of the body.
+        auto refuse = [&](const std::string& why) {
+          throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
+                           path + " line " + std::to_string(e.line) + ": element " + e.name + " item " +
+                               std::to_string(item) + (p.size_type.empty() ? ", property " : ", list ") + p.name +
+                               why + " [ply-list-length]");
+        };
         // CGAL reads on after a value it cannot read, and sizes the next list
         // from whatever it then holds (OOM found by ply_ascii): a body the
         // walk cannot read is refused.
-        auto require_read = [&] {
-          if (in.fail())
-            throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
-                             what + ": the body cannot be read there (malformed or cut short) [ply-list-length]");
-        };
+        constexpr const char* unreadable = ": the body cannot be read there (malformed or cut short)";
         if (p.size_type.empty()) {
           read(p.type);
-          require_read();
+          if (in.fail()) refuse(unreadable);
           continue;
         }
         const long double length = read(p.size_type);
-        if (in.fail())  // CGAL would size the list from a failed read (0, a clamped or an unset value)
-          throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
-                           what + ": its length is missing or unreadable [ply-list-length]");
+        // CGAL would size the list from a failed read (0, a clamped or an unset value).
+        if (in.fail()) refuse(": its length is missing or unreadable");
         // tellg fails (and sets failbit) on a stream at its end, which would
         // end this walk where CGAL reads on (an OOM found by ply_ascii).
         const std::ios::iostate state = in.rdstate();
@@ -306,12 +306,10 @@ void check_ply_lists(const std::string& path, const PlyHeader& header) {
         std::uintmax_t entry_bytes = 1;  // an ASCII entry is one character at least
         if (header.format != 0) with_ply_type(p.type, [&](auto t) { entry_bytes = sizeof(t); });
         if (length < 0 || length > static_cast<long double>(left / entry_bytes))
-          throw InputError("ply-list-length", e.name + ":" + std::to_string(item),
-                           what + " claims " + std::to_string(static_cast<long long>(length)) + " entries, but the " +
-                               std::to_string(left) + " bytes left hold at most " + std::to_string(left / entry_bytes) +
-                               " [ply-list-length]");
+          refuse(" claims " + std::to_string(static_cast<long long>(length)) + " entries, but the " +
+                 std::to_string(left) + " bytes left hold at most " + std::to_string(left / entry_bytes));
         for (long long k = 0; k < static_cast<long long>(length) && !in.fail(); ++k) read(p.type);
-        require_read();
+        if (in.fail()) refuse(unreadable);
       }
 }
 

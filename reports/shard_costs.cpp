@@ -7,6 +7,7 @@
 
 #include "psc/errors.h"
 #include "reports/case_runner.h"
+#include "reports/history.h"
 #include "reports/run_files.h"
 
 namespace delpsc {
@@ -14,23 +15,11 @@ namespace {
 
 using nlohmann::json;
 
-double step_seconds(const json& run, const char* step) {
-  return run.contains(step) && run[step].is_object() ? run[step].value("seconds", 0.0) : 0.0;
-}
-
 RunCosts costs_of_night(const json& night) {
   RunCosts out;
   const json runs = night.value("cases", json::object());  // items() must not outlive it
   for (const auto& [id, run] : runs.items())
     if (run.is_object() && run.contains("seconds") && run["seconds"].is_number()) out[id] = run["seconds"];
-  return out;
-}
-
-RunCosts costs_of_results(const json& results) {
-  RunCosts out;
-  for (const json& run : results["cases"])
-    if (run.is_object() && run.contains("id"))
-      out[run.value("id", "")] = step_seconds(run, "mesh") + step_seconds(run, "verify") + step_seconds(run, "render");
   return out;
 }
 
@@ -49,7 +38,8 @@ RunCosts read_run_costs(const std::string& path) {
   const std::string format = j.is_object() ? j.value("format", "") : "";
   if (format == "delpsc-history" && j.contains("nights") && j["nights"].is_array() && !j["nights"].empty())
     return costs_of_night(j["nights"].back());
-  if (format == "delpsc-report" && j.contains("cases") && j["cases"].is_array()) return costs_of_results(j);
+  // A night's row of the history holds each run's seconds as the history counts them.
+  if (format == "delpsc-report" && j.contains("cases") && j["cases"].is_array()) return costs_of_night(history_row(j, ""));
   throw InputError("shard-costs", path,
                    "--shard-costs " + path + ": not a readable history.json with a night or a report's results.json [shard-costs]");
 }

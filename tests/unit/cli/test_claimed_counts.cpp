@@ -55,16 +55,21 @@ std::vector<Hostile> hostile_files() {
   };
 }
 
+// `delpsc info PATH` as a child with 30 s and 200 MB: nothing may be allocated from a claim.
+ChildResult info_within_200_mb(const std::string& path) {
+  ChildLimits limits;
+  limits.seconds = 30;
+  limits.memory_mb = 200;
+  return run_child({DELPSC_BINARY, "info", path}, limits);
+}
+
 TEST(ClaimedCounts, LyingHeadersFailFastWithExit2) {
   const std::string dir = ::testing::TempDir() + "claimed-" + std::to_string(::getpid());
   ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
   for (const Hostile& h : hostile_files()) {
     const std::string path = dir + "/" + h.name;
     std::ofstream(path, std::ios::binary) << h.bytes;
-    ChildLimits limits;
-    limits.seconds = 30;
-    limits.memory_mb = 200;
-    const ChildResult r = run_child({DELPSC_BINARY, "info", path}, limits);
+    const ChildResult r = info_within_200_mb(path);
     EXPECT_EQ(r.outcome, ChildResult::Outcome::Exited) << h.name << ": " << r.describe() << "\n" << r.err;
     EXPECT_EQ(r.exit_code, 2) << h.name << ": " << r.describe() << "\n" << r.err;
     EXPECT_NE(r.err.find("delpsc: error: " + path), std::string::npos) << h.name << ": the message names the file\n"
@@ -101,10 +106,7 @@ TEST(ClaimedCounts, PlyListLengthsFailFastNamingTheItem) {
   for (const auto& c : cases) {
     const std::string path = dir + "/" + c.name;
     std::ofstream(path, std::ios::binary) << c.bytes;
-    ChildLimits limits;
-    limits.seconds = 30;
-    limits.memory_mb = 200;
-    const ChildResult r = run_child({DELPSC_BINARY, "info", path}, limits);
+    const ChildResult r = info_within_200_mb(path);
     EXPECT_EQ(r.exit_code, 2) << c.name << ": " << r.describe() << "\n" << r.err;
     EXPECT_NE(r.err.find(path + " line 7: " + c.says), std::string::npos) << c.name << ": " << r.err;
     EXPECT_NE(r.err.find("[ply-list-length]"), std::string::npos) << c.name << ": " << r.err;
