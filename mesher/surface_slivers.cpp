@@ -6,9 +6,8 @@
 // inserted, as size refinement would with a smaller lambda. This is
 // refinement by DelPSC's own rule (Mesh2Complex then repairs the Disk
 // Condition), so the output is still the restricted Delaunay complex of its
-// weighted points. Only facets of size above kMinSize * lambda are refined:
-// the points inserted are that far from every vertex, which bounds their
-// number.
+// weighted points. Only facets above a floor are refined
+// (surface_sliver_floor()), which bounds the number of points.
 #include <algorithm>
 
 #include "mesher/detail/mesher.h"
@@ -51,6 +50,18 @@ bool folds(const Facets& facets) {
 }
 }  // namespace
 
+// The smallest facet refined for a flat tet c: kMinSize * lambda, or less
+// next to a protecting ball, where the samples are spaced by the ball's
+// radius rather than by lambda (a fold at a curve). Every point inserted is
+// at least the floor from every vertex, and the floor is at least the
+// smallest ball's radius, so their number stays bounded.
+double Mesher::surface_sliver_floor(CH c, const Point3& x) const {
+  double floor = kMinSize * size_bound(x);
+  double radius = 0;
+  for (int i = 0; i < 4; ++i) radius = std::max(radius, records_[c->vertex(i)->info().id].radius);
+  return radius > 0 ? std::min(floor, radius) : floor;
+}
+
 int Mesher::refine_surface_slivers(double bound) {
   std::vector<FlatTet> flat;
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
@@ -84,7 +95,7 @@ int Mesher::refine_surface_slivers(double bound) {
         if (size > best_size || (size == best_size && k < best_key)) best = &h, best_key = k, best_size = size;
       }
     }
-    if (!best || best_size <= kMinSize * size_bound(best->x)) continue;
+    if (!best || best_size <= surface_sliver_floor(t.cell, best->x)) continue;
     const Hit h = *best;
     if (insert_point(h.x, refinement_record(h.x, 2, h.patch), t.cell, nullptr) == VH()) continue;
     ++inserted;

@@ -232,6 +232,7 @@ class Mesher {
   // tets below `bound` degrees that two facets of one patch fold over.
   // Returns how many points were inserted.
   int refine_surface_slivers(double bound);
+  double surface_sliver_floor(CH c, const Point3& x) const;
 
   // --- output (output.cpp)
   void output();

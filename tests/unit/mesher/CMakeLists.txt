@@ -35,3 +35,6 @@ delpsc_add_gtest(test_sliver_steiner LABELS unit
 delpsc_add_gtest(test_size_zones LABELS unit
   SOURCES test_size_zones.cpp
   LIBS delpsc_mesher delpsc_generators)
+delpsc_add_gtest(test_surface_slivers LABELS unit
+  SOURCES test_surface_slivers.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_verify)
