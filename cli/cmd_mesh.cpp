@@ -52,6 +52,7 @@ std::string default_mesh_output(const std::string& input) {
 nlohmann::json parameters_json(const MeshArgs& args, const MeshParameters& params) {
   nlohmann::json j = {{"rho", params.criteria.rho},
                       {"sliver_bound", params.criteria.sliver_bound},
+                      {"ball_normal_deg", params.protection.normal_bound_deg},
                       {"relocate", params.relocate},
                       {"steiner", params.steiner},
                       {"exude", params.exude},
@@ -169,6 +170,11 @@ void add_mesh_command(CLI::App& app, Action& action) {
                   "refine surface triangles with an angle below this (degrees; 0 = off, up to about 30)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 35.0));
+  sub->add_option("--ball-normal-deg", args->params.protection.normal_bound_deg,
+                  "protecting balls shrink until the normals of each incident patch vary by at most this "
+                  "within twice their radius (degrees; 0 = off; protection property 3(a))")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 180.0));
   sub->add_flag("--no-relocate", args->no_relocate, "no relocation of the volume points of slivers");
   sub->add_flag("--no-steiner", args->no_steiner, "no Steiner volume points in the slivers left");
   sub->add_flag("--no-exude", args->no_exude, "no sliver exudation");

@@ -16,6 +16,7 @@ add_library(delpsc_mesher
   polyline.cpp
   apex_sizing.cpp
   ball_topology.cpp
+  ball_normals.cpp
   disk_condition.cpp
   report.cpp
 )

@@ -60,6 +60,10 @@ struct ProtectionSizing {
   // Protection property 3(b) when the balls are placed (not only through
   // ball refinement during Mesh2Complex).
   bool topology_at_placement = true;
+  // Protection property 3(a) when the balls are placed (degrees, 0 = off):
+  // the normals of each incident patch vary by at most this inside B(c, 2r)
+  // (ball_normals.h). The paper's 2 omega, omega <= 0.076.
+  double normal_bound_deg = 8.7;
 };
 
 // Budgets: running out is status budget_exhausted, never a hang.

@@ -119,6 +119,7 @@ MeshResult Mesher::run() {
   popt.cap = params_.protection.cap_factor * lambda_;
   popt.floor = params_.protection.floor_rel * diag_;
   if (params_.protection.topology_at_placement) popt.topology = &ball_topology_;
+  popt.normal_bound = params_.protection.normal_bound_deg * M_PI / 180;
   if (!params_.criteria.zones.empty())
     popt.cap_at = [this](const Point3& p) {
       return params_.protection.cap_factor * zone_lambda(params_.criteria.zones, p, lambda_);
@@ -201,6 +202,9 @@ MeshResult mesh_psc(const Psc& psc, const MeshParameters& params) {
       throw InputError("mesh-parameter", "zone " + std::to_string(i),
                        "a size zone needs a finite centre and a positive finite radius and lambda");
   }
+  const double normals = params.protection.normal_bound_deg;
+  if (!(normals >= 0 && normals <= 180))
+    throw InputError("mesh-parameter", "ball_normal_deg", "the bound on normals in a ball must be 0 to 180 degrees");
   if (psc.vertices.empty())
     throw InputError("mesh-parameter", "file", "the PSC has no vertices");
   mesher::Mesher m(psc, params);

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <functional>
 
+#include "mesher/ball_normals.h"
+
 namespace delpsc::mesher {
 
 namespace {
@@ -42,6 +44,7 @@ Protection::Protection(const Psc& psc, const Incidences& inc, const SizingOracle
   corner_cap_.assign(psc.corners.size(), opt_.cap);
   curve_cones_.resize(psc.curves.size());
   seed_cap_.assign(psc.patches.size(), {opt_.cap, opt_.cap, opt_.cap});
+  for (size_t p = 0; p < psc.patches.size(); ++p) seed_patches_.push_back({static_cast<int>(p)});
   curve_balls_.resize(psc.curves.size());
   curve_dirty_.assign(psc.curves.size(), true);
   curve_failed_.assign(psc.curves.size(), false);
@@ -345,6 +348,13 @@ std::string Protection::violation_reason(const Ball& a, const Ball& b, bool adja
   return "it meets the ball on " + other + ", which it must not: " + size;
 }
 
+// The patches incident to a ball's centre (a seed's own patch).
+const std::vector<int>& Protection::patches_at(const Ball& b) const {
+  if (b.dim == 0) return inc_.corner_patches[b.element];
+  if (b.dim == 1) return inc_.curve_patches[b.element];
+  return seed_patches_[b.element];
+}
+
 std::string Protection::topology_violation(const Ball& b) {
   const auto key = std::make_tuple(b.dim, b.element, b.s, b.radius);
   if (auto it = topology_seen_.find(key); it != topology_seen_.end()) return it->second;
@@ -352,12 +362,26 @@ std::string Protection::topology_violation(const Ball& b) {
   std::string why;
   if (b.dim == 1 && !opt_.topology->curve_is_arc(b.element, b.center, R))
     why = "twice its radius meets " + element_name(Stratum::Curve, b.element) + " in more than one arc (property 3(b))";
-  const std::vector<int> seed_patch{b.element};
-  const auto& patches = b.dim == 0 ? inc_.corner_patches[b.element] : b.dim == 1 ? inc_.curve_patches[b.element] : seed_patch;
-  for (int p : patches)
+  for (int p : patches_at(b))
     if (why.empty() && !opt_.topology->patch_is_disk(p, b.center, R))
       why = "twice its radius meets " + element_name(Stratum::Patch, p) + " in more than a disk (property 3(b))";
   return topology_seen_[key] = why;
+}
+
+std::string Protection::normal_violation(const Ball& b) {
+  const auto key = std::make_tuple(b.dim, b.element, b.s, b.radius);
+  if (auto it = normals_seen_.find(key); it != normals_seen_.end()) return it->second;
+  std::string why;
+  for (int p : patches_at(b)) {
+    const double angle = patch_normal_variation(psc_, p, b.center, 2 * b.radius);
+    if (angle <= opt_.normal_bound) continue;
+    char degrees[96];
+    std::snprintf(degrees, sizeof degrees, " with normals %.3g degrees apart, above the bound of %.3g (property 3(a))",
+                  angle * 180 / M_PI, opt_.normal_bound * 180 / M_PI);
+    why = "twice its radius meets " + element_name(Stratum::Patch, p) + degrees;
+    break;
+  }
+  return normals_seen_[key] = why;
 }
 
 bool Protection::shrink_ball(const Ball& b, const std::string& why) {
@@ -423,6 +447,9 @@ bool Protection::build() {
     if (opt_.topology)
       for (const Ball& b : balls_)
         if (std::string why = topology_violation(b); !why.empty()) to_shrink.push_back({b, why});
+    if (opt_.normal_bound > 0)
+      for (const Ball& b : balls_)
+        if (std::string why = normal_violation(b); !why.empty()) to_shrink.push_back({b, why});
     if (to_shrink.empty()) return true;
     // One halving per ball per round, in a fixed order.
     auto key = [](const Ball& x) { return std::tie(x.dim, x.element, x.s); };

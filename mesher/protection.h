@@ -54,6 +54,10 @@ struct ProtectionOptions {
   // patch (a seed's own) in a disk (the ball Mesh2Complex's Disk Condition
   // repairs rely on, Lemma 5.2), before any surface point exists.
   const BallTopology* topology = nullptr;
+  // Protection property 3(a) at placement when > 0 (radians): every ball is
+  // shrunk until the normals of each incident patch inside B(c, 2r) vary by
+  // at most this (patch_normal_variation()).
+  double normal_bound = 0;
   double floor = 0;    // smallest radius ball refinement may reach
   int max_rounds = 200;
 };
@@ -97,6 +101,10 @@ class Protection {
   // Why B(c, 2r) of a ball breaks property 3(b), "" when it holds (decided
   // once per centre and radius).
   std::string topology_violation(const Ball& b);
+  // Why B(c, 2r) breaks property 3(a), "" when it holds (decided once per
+  // centre and radius).
+  std::string normal_violation(const Ball& b);
+  const std::vector<int>& patches_at(const Ball& b) const;
   bool place_all();
 
   const Psc& psc_;
@@ -108,6 +116,7 @@ class Protection {
   std::vector<double> corner_cap_;
   std::vector<std::vector<Cone>> curve_cones_;
   std::vector<std::array<double, 3>> seed_cap_;
+  std::vector<std::vector<int>> seed_patches_;  // {p} for patch p
   std::vector<double> corner_r_;
   std::vector<std::vector<Ball>> curve_balls_;  // interior balls per curve
   std::vector<bool> curve_dirty_;
@@ -116,6 +125,7 @@ class Protection {
   std::vector<std::vector<int>> sequences_;
   std::vector<std::vector<int>> neighbours_;
   std::map<std::tuple<int, int, double, double>, std::string> topology_seen_;
+  std::map<std::tuple<int, int, double, double>, std::string> normals_seen_;
   long refinements_ = 0;
   std::string message_;
 };

@@ -23,12 +23,14 @@ std::string temp_dir(const std::string& name) {
   return d.string();
 }
 
-// A genus-2 surface meshed at half the diagonal: far too coarse to keep its
-// handles, so "certify" (with no further halvings) fails, every time.
+// A genus-5 surface meshed at half the diagonal: far too coarse to keep its
+// handles, so "certify" (with no further halvings) fails, every time. (Genus
+// 2 certifies there: its seed balls follow the curvature, property 3(a), and
+// the Disk Condition points around them keep both handles.)
 FuzzOutcome coarse_genus() {
   FuzzOutcome o;
   o.input.family = "genus";
-  o.input.params = {{"genus", 2}};
+  o.input.params = {{"genus", 5}};
   o.failures = {{"certify", "betti-mismatch patch:0"}};
   return o;
 }
@@ -87,7 +89,7 @@ TEST(Counterexample, RoundTripsThroughItsFiles) {
   EXPECT_EQ(k.property, "certify");
   EXPECT_EQ(k.status, "open");
   EXPECT_EQ(k.input.family, "genus");
-  EXPECT_EQ(k.input.params.at("genus"), 2);
+  EXPECT_EQ(k.input.params.at("genus"), 5);
   EXPECT_EQ(k.options.lambda_rel, 0.5);
   EXPECT_EQ(k.options.halvings, 0);
   EXPECT_TRUE(fs::exists(k.psc_path)) << k.psc_path;

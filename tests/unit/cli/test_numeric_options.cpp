@@ -30,6 +30,8 @@ TEST(NumericOptions, BadValuesAreRefusedNamingTheOption) {
       {"mesh IN -o X.vtu --rho 0.5", "--rho"},
       {"mesh IN -o X.vtu --exude-share Infinity", "--exude-share"},
       {"mesh IN -o X.vtu --sliver-bound 91", "--sliver-bound"},
+      {"mesh IN -o X.vtu --ball-normal-deg nan", "--ball-normal-deg"},
+      {"mesh IN -o X.vtu --ball-normal-deg 181", "--ball-normal-deg"},
       {"mesh IN -o X.vtu --max-vertices -5", "--max-vertices"},
       {"mesh IN -o X.vtu --time-limit 0", "--time-limit"},
       {"mesh IN -o X.vtu --certify --max-refinements -1", "--max-refinements"},

@@ -38,3 +38,6 @@ delpsc_add_gtest(test_size_zones LABELS unit
 delpsc_add_gtest(test_surface_slivers LABELS unit
   SOURCES test_surface_slivers.cpp mesh_checks.cpp
   LIBS delpsc_mesher delpsc_verify)
+delpsc_add_gtest(test_ball_normals LABELS unit
+  SOURCES test_ball_normals.cpp
+  LIBS delpsc_mesher delpsc_generators)

@@ -28,11 +28,13 @@ Psc holes_case() {
 }
 
 // The holes case at lambda_rel 0.2, with property 3(b) checked when the
-// balls are placed or left to Mesh2Complex.
+// balls are placed or left to Mesh2Complex (3(a) too: its normal bound
+// shrinks the same rim balls, the hole's wall turning round them).
 MeshResult mesh_holes(bool topology_at_placement) {
   MeshParameters p;
   p.criteria.lambda_rel = 0.2;
   p.protection.topology_at_placement = topology_at_placement;
+  if (!topology_at_placement) p.protection.normal_bound_deg = 0;
   return mesh_psc(holes_case(), p);
 }
 

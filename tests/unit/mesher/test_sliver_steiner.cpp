@@ -15,9 +15,12 @@
 namespace delpsc::testing {
 namespace {
 
+// Protection property 3(a) off: with it the cone's balls are smaller and
+// its worst tetrahedron is above 1 degree already; this is the case as found.
 MeshResult mesh(const Psc& psc, bool steiner) {
   MeshParameters p;
   p.criteria.lambda_rel = 0.03;
+  p.protection.normal_bound_deg = 0;
   p.steiner = steiner;
   return mesh_psc(psc, p);
 }
