@@ -26,15 +26,38 @@ if [ "$sanitize" = 0 ]; then
 fi
 
 BUILD_DIR=${BUILD_DIR:-build-asan}
+# Every report of every process goes to a file here too: a report in a
+# child whose failure a test expects (a refused input's exit 2) would
+# otherwise pass unseen. A child stopped at its memory limit (ASan's soft
+# RSS limit, harness/child_process.cpp) is the test's to judge, not a report.
+export DELPSC_SANITIZER_REPORTS="$PWD/$BUILD_DIR/sanitizer-reports"
+rm -rf "$DELPSC_SANITIZER_REPORTS"
+check_reports() {
+  local found=0 f
+  for f in "$DELPSC_SANITIZER_REPORTS"/report.*; do
+    [ -e "$f" ] || continue
+    if grep -qE 'soft_rss_limit|rss limit exhausted|out of memory' "$f" &&
+       ! grep -qE 'heap-buffer|stack-buffer|use-after|double-free|runtime error|detected memory leaks' "$f"; then continue; fi
+    echo "sanitizer report (from a process whose exit a test may have expected): $f" >&2
+    cat "$f" >&2
+    found=1
+  done
+  return $found
+}
 if [ "$sanitize" = ci ]; then
   bash scripts/build-sanitize.sh "$BUILD_DIR" --target sanitize_ci
   source scripts/sanitizer/env.sh
-  cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L sanitize_ci "$@"
-  exit
+  rc=0
+  (cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L sanitize_ci "$@") || rc=$?
+  check_reports || rc=1
+  exit $rc
 fi
 bash scripts/build-sanitize.sh "$BUILD_DIR"
 source scripts/sanitizer/env.sh
 # The corpus, slow and slurm labels are wall-clock-heavy runs of the same code
 # the unit and property tests already reach; under the sanitizers they would
 # take hours on 2 cores.
-cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L 'unit|property' "$@"
+rc=0
+(cd "$BUILD_DIR" && ctest --output-on-failure -j "$(nproc)" -L 'unit|property' "$@") || rc=$?
+check_reports || rc=1
+exit $rc
