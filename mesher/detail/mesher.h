@@ -15,6 +15,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -229,10 +230,19 @@ class Mesher {
   using CellFacets = std::vector<std::pair<int, const Entry*>>;  // (facet index, entry)
   CellFacets restricted_facets_of(CH c) const;
   // Inserts the surface Delaunay ball centres of restricted facets of the
-  // tets below `bound` degrees that two facets of one patch fold over.
-  // Returns how many points were inserted.
+  // tets below `bound` degrees that two facets of one patch fold over, and
+  // of those across a slab (surface_slivers.cpp). Returns how many points
+  // were inserted.
   int refine_surface_slivers(double bound);
+  struct FlatTet {
+    double angle;
+    std::array<int, 4> ids;
+    CH cell;
+  };
+  std::vector<FlatTet> flat_tets(double bound) const;
+  std::optional<Hit> largest_hit(const std::vector<CH>& cells, double* size) const;
   double surface_sliver_floor(CH c, const Point3& x) const;
+  bool slab(CH c) const;
 
   // --- output (output.cpp)
   void output();

@@ -41,3 +41,6 @@ delpsc_add_gtest(test_surface_slivers LABELS unit
 delpsc_add_gtest(test_ball_normals LABELS unit
   SOURCES test_ball_normals.cpp
   LIBS delpsc_mesher delpsc_generators)
+delpsc_add_gtest(test_slab_slivers_slow LABELS slow
+  SOURCES test_slab_slivers_slow.cpp mesh_checks.cpp
+  LIBS delpsc_mesher delpsc_verify delpsc_generators)

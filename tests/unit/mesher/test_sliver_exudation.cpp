@@ -43,7 +43,7 @@ TEST(SliverExudation, FandiskKeepsTheSurfaceAndRaisesTheMinimumDihedral) {
   }
   EXPECT_EQ(plain.mesh.edges.size(), exuded.mesh.edges.size());
   const double before = min_dihedral(plain.mesh), after = min_dihedral(exuded.mesh);
-  EXPECT_LT(before, 1.0);  // surface slivers unfolded already (not exudation's work)
+  EXPECT_LT(before, 1.5);  // slivers the surface points left (they are not exudation's work)
   EXPECT_GT(after, 2.0) << "before " << before;
   // Pumped weights sit on refinement points only (protecting balls keep theirs).
   for (size_t i = 0; i < plain.mesh.points.size(); ++i)
