@@ -26,7 +26,9 @@ constexpr bool kAsan = kSanitizedBuild;
 
 // The environment of a child under a memory limit in an ASan build: ours,
 // with ASAN_OPTIONS extended by the limit (built before fork: the child may
-// only make async-signal-safe calls).
+// only make async-signal-safe calls). Its ASan reports go to stderr even
+// when scripts/test.sh sends reports to files: the limit's own report there
+// is how result.out_of_memory is told (says_out_of_memory()).
 std::vector<std::string> child_environment(long memory_mb) {
   std::vector<std::string> env;
   std::string asan;
@@ -35,7 +37,8 @@ std::vector<std::string> child_environment(long memory_mb) {
     if (var.rfind("ASAN_OPTIONS=", 0) == 0) asan = var.substr(13);
     else env.push_back(var);
   }
-  env.push_back("ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "soft_rss_limit_mb=" + std::to_string(memory_mb));
+  env.push_back("ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "soft_rss_limit_mb=" + std::to_string(memory_mb) +
+                ":log_path=stderr");
   return env;
 }
 
