@@ -24,6 +24,23 @@ inline double min_dihedral(const StratifiedMesh& m) {
   return best;
 }
 
+// The protecting balls on curves of a mesh: vertex, curve and radius (the
+// mesh's `weights` hold the radius).
+struct CurveBall {
+  size_t v;
+  int curve;
+  double radius;
+};
+inline std::vector<CurveBall> curve_balls(const StratifiedMesh& m) {
+  std::vector<int> curve_of(m.points.size(), -1);
+  for (const auto& e : m.edges)
+    for (int v : e.v) curve_of[v] = e.curve;
+  std::vector<CurveBall> out;
+  for (size_t v = 0; v < m.points.size(); ++v)
+    if (m.point_dimension[v] == 1 && m.weights[v] > 0 && curve_of[v] >= 0) out.push_back({v, curve_of[v], m.weights[v]});
+  return out;
+}
+
 // The first ten failures, one a line, and how many there were.
 inline std::string join(const std::vector<std::string>& v) {
   std::string s;

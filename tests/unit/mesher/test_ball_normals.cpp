@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "generators/generators.h"
+#include "holes_case.h"
 #include "mesher/ball_normals.h"
 #include "mesher_test_helpers.h"
 #include "psc/errors.h"
@@ -68,16 +69,10 @@ TEST(BallNormals, OrientedOnlyWhenThePatchBoundsAVolume) {
   EXPECT_NEAR(patch_normal_variation(psc, 0, c, 10), M_PI, 1e-12);
 }
 
-// box-with-holes: holes of 16 sides, so a hole's wall turns 22.5 degrees
-// a side and a rim ball reaching round the hole sees its wall turn.
+// A hole's wall turns 22.5 degrees a side: a rim ball reaching round the
+// hole sees its wall turn.
 TEST(ProtectionNormals, CurveBallsKeepTheBoundAtPlacement) {
-  const Psc psc = generate_psc("box-with-holes", 204683,
-                               {{"depth", 2.172544091434955},
-                                {"height", 1.3197961734587245},
-                                {"holes", 5},
-                                {"max_radius", 0.065737765614000049},
-                                {"segments", 16},
-                                {"width", 2.2275540485302727}});
+  const Psc psc = testing::holes_case();
   const Incidences inc = derive_incidences(psc);
   // The worst curve ball of the output, against the bound.
   auto worst = [&](double bound_deg) {
@@ -87,15 +82,10 @@ TEST(ProtectionNormals, CurveBallsKeepTheBoundAtPlacement) {
     p.protection.normal_bound_deg = bound_deg;
     const MeshResult r = mesh_psc(psc, p);
     EXPECT_EQ(r.status, MeshStatus::Ok) << r.message;
-    std::vector<int> curve_of(r.mesh.points.size(), -1);
-    for (const auto& e : r.mesh.edges)
-      for (int v : e.v) curve_of[v] = e.curve;
     double out = 0;
-    for (size_t v = 0; v < r.mesh.points.size(); ++v) {
-      if (r.mesh.point_dimension[v] != 1 || r.mesh.weights[v] <= 0 || curve_of[v] < 0) continue;
-      for (int s : inc.curve_patches[curve_of[v]])
-        out = std::max(out, patch_normal_variation(psc, s, r.mesh.points[v], 2 * r.mesh.weights[v]));
-    }
+    for (const auto& b : testing::curve_balls(r.mesh))
+      for (int s : inc.curve_patches[b.curve])
+        out = std::max(out, patch_normal_variation(psc, s, r.mesh.points[b.v], 2 * b.radius));
     return out / kDeg;
   };
   EXPECT_GT(worst(0), 20) << "without the bound rim balls see their walls turn";

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "generators/generators.h"
+#include "holes_case.h"
 #include "mesher/ball_topology.h"
 #include "mesher/polyline.h"
 #include "mesher_test_helpers.h"
@@ -15,17 +16,7 @@
 namespace delpsc::mesher {
 namespace {
 
-// box-with-holes seed 204683 (fuzz, lambda_rel 0.2): five holes through the
-// box, the smallest of radius 0.033.
-Psc holes_case() {
-  return generate_psc("box-with-holes", 204683,
-                      {{"depth", 2.172544091434955},
-                       {"height", 1.3197961734587245},
-                       {"holes", 5},
-                       {"max_radius", 0.065737765614000049},
-                       {"segments", 16},
-                       {"width", 2.2275540485302727}});
-}
+using testing::holes_case;
 
 // The holes case at lambda_rel 0.2, with property 3(b) checked when the
 // balls are placed or left to Mesh2Complex (3(a) too: its normal bound
@@ -149,18 +140,13 @@ TEST(ProtectionTopology, RimBallsAreShrunkAtPlacement) {
   ASSERT_EQ(r.status, MeshStatus::Ok) << r.message;
   EXPECT_EQ(r.stats.rebuilds, 0);
   testing::expect_t1_t2(psc, r);
-  std::vector<int> curve_of(r.mesh.points.size(), -1);
-  for (const auto& e : r.mesh.edges)
-    for (int v : e.v) curve_of[v] = e.curve;
-  int checked = 0;
-  for (size_t v = 0; v < r.mesh.points.size(); ++v) {
-    if (r.mesh.point_dimension[v] != 1 || r.mesh.weights[v] <= 0 || curve_of[v] < 0) continue;
-    const double R = 2 * r.mesh.weights[v];
-    EXPECT_TRUE(topo.curve_is_arc(curve_of[v], r.mesh.points[v], R)) << "vertex " << v;
-    for (int s : inc.curve_patches[curve_of[v]]) EXPECT_TRUE(topo.patch_is_disk(s, r.mesh.points[v], R)) << "vertex " << v;
-    ++checked;
+  const auto balls = testing::curve_balls(r.mesh);
+  for (const auto& b : balls) {
+    const Point3& c = r.mesh.points[b.v];
+    EXPECT_TRUE(topo.curve_is_arc(b.curve, c, 2 * b.radius)) << "vertex " << b.v;
+    for (int s : inc.curve_patches[b.curve]) EXPECT_TRUE(topo.patch_is_disk(s, c, 2 * b.radius)) << "vertex " << b.v;
   }
-  EXPECT_GT(checked, 50);
+  EXPECT_GT(balls.size(), 50u);
 }
 
 }  // namespace
