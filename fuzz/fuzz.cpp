@@ -232,8 +232,12 @@ FuzzOutcome run_fuzz_input(const Psc& psc, const GeneratorCase& c, const FuzzOpt
         if (out.mesh_vertices < kOracleMaxVertices && !out.fails("oracle-agrees"))
           if (const std::string o = oracle_property_message(psc, result.mesh); !o.empty()) fail("oracle-agrees", at + o);
         if (h == 0 && options.check_determinism) {
+          // A second run that ran out of its time budget stopped elsewhere:
+          // that is a termination failure, not a nondeterministic mesher.
           const MeshResult again = mesh_psc(psc, params);
-          if (!same_mesh(result.mesh, again.mesh))
+          if (again.status != MeshStatus::Ok)
+            fail("terminates", at + "the second run: " + again.message);
+          else if (!same_mesh(result.mesh, again.mesh))
             fail("deterministic", "two runs at lambda_rel " + std::to_string(params.criteria.lambda_rel) + " differ");
         }
         if (!t12.empty()) break;  // finer runs of a broken mesh add nothing

@@ -26,19 +26,24 @@ constexpr bool kAsan = kSanitizedBuild;
 
 // The environment of a child under a memory limit in an ASan build: ours,
 // with ASAN_OPTIONS extended by the limit (built before fork: the child may
-// only make async-signal-safe calls). Its ASan reports go to stderr even
-// when scripts/test.sh sends reports to files: the limit's own report there
-// is how result.out_of_memory is told (says_out_of_memory()).
+// only make async-signal-safe calls). Its sanitizer reports go to stderr
+// even when scripts/test.sh sends reports to files: the limit's own report
+// there is how result.out_of_memory is told (says_out_of_memory()).
 std::vector<std::string> child_environment(long memory_mb) {
   std::vector<std::string> env;
-  std::string asan;
+  std::string asan, ubsan;
   for (char** e = environ; *e; ++e) {
     const std::string var = *e;
     if (var.rfind("ASAN_OPTIONS=", 0) == 0) asan = var.substr(13);
+    else if (var.rfind("UBSAN_OPTIONS=", 0) == 0) ubsan = var.substr(14);
     else env.push_back(var);
   }
-  env.push_back("ASAN_OPTIONS=" + asan + (asan.empty() ? "" : ":") + "soft_rss_limit_mb=" + std::to_string(memory_mb) +
-                ":log_path=stderr");
+  // log_path is a common flag: UBSAN_OPTIONS, read after ASAN_OPTIONS, sets it too.
+  const auto with = [](const std::string& options, const std::string& more) {
+    return options + (options.empty() ? "" : ":") + more;
+  };
+  env.push_back("ASAN_OPTIONS=" + with(asan, "soft_rss_limit_mb=" + std::to_string(memory_mb) + ":log_path=stderr"));
+  env.push_back("UBSAN_OPTIONS=" + with(ubsan, "log_path=stderr"));
   return env;
 }
 
