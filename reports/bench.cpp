@@ -305,12 +305,15 @@ json run_bench(const BenchOptions& options) {
 
 namespace {
 
+// Wide enough for the corpus's names (sharp-corner-3deg, multi-volume-3).
+constexpr int kCaseWidth = 18;
+
 // The first columns of both tables: which run a row is; false when the run
 // failed (its status is printed instead of figures).
 bool row_start(std::ostringstream& t, const json& r) {
   // The lambda as written on the command line (0.015, not the 0.01 a
   // fixed precision left over from the previous row would print).
-  t << std::left << std::setw(14) << r.value("case", "") << std::setw(8) << number_text(r.value("lambda_rel", 0.0))
+  t << std::left << std::setw(kCaseWidth) << r.value("case", "") << std::setw(8) << number_text(r.value("lambda_rel", 0.0))
     << std::setw(16) << r.value("tool", "") << std::right << std::fixed;
   if (r.value("status", "") == "ok") return true;
   t << "  " << r.value("status", "") << "\n";
@@ -318,7 +321,7 @@ bool row_start(std::ostringstream& t, const json& r) {
 }
 
 void speed_table(std::ostringstream& t, const json& bench) {
-  t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
+  t << std::left << std::setw(kCaseWidth) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
     << std::setw(9) << "verts" << std::setw(9) << "tets" << std::setw(9) << "time s" << std::setw(10) << "verts/s"
     << std::setw(9) << "peak MB" << std::setw(8) << "KB/v" << std::setw(8) << "net/v" << std::setw(9) << "t/DelPSC"
     << std::setw(10) << "v/s/Del" << std::setw(9) << "KBv/Del" << "\n";
@@ -350,7 +353,7 @@ void ceiling_lines(std::ostringstream& t, const json& bench) {
 // Angles in degrees; <5 and <10: percent of tetrahedra whose smallest
 // dihedral angle is below 5 or 10 degrees.
 void quality_table(std::ostringstream& t, const json& bench) {
-  t << std::left << std::setw(14) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
+  t << std::left << std::setw(kCaseWidth) << "case" << std::setw(8) << "lambda" << std::setw(16) << "tool" << std::right
     << std::setw(8) << "mindih" << std::setw(8) << "meddih" << std::setw(8) << "<5 %" << std::setw(8) << "<10 %"
     << std::setw(8) << "maxRE" << std::setw(7) << ">rho" << std::setw(8) << "mintri" << std::setw(9) << "hausd"
     << "  checks\n";
@@ -398,12 +401,12 @@ void verdict_table(std::ostringstream& t, const json& bench) {
     if (std::find(runs.begin(), runs.end(), run) == runs.end()) runs.push_back(run);
     cell[{run, tool}] = verdict_cell(r);
   }
-  t << "who keeps the topology (every check of delpsc verify):\n" << std::left << std::setw(18) << "case"
+  t << "who keeps the topology (every check of delpsc verify):\n" << std::left << std::setw(kCaseWidth) << "case"
     << std::setw(8) << "lambda";
   for (const std::string& tool : tools) t << std::setw(24) << tool;
   t << "\n";
   for (const auto& run : runs) {
-    t << std::setw(18) << run.first << std::setw(8) << number_text(run.second);
+    t << std::setw(kCaseWidth) << run.first << std::setw(8) << number_text(run.second);
     for (const std::string& tool : tools) t << std::setw(24) << cell[{run, tool}];
     t << "\n";
   }
