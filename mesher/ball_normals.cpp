@@ -8,14 +8,13 @@
 #include <vector>
 
 #include "mesher/ball_topology.h"
+#include "psc/geometry.h"
 
 namespace delpsc::mesher {
 namespace {
 
 std::optional<Point3> unit_normal(const Point3& a, const Point3& b, const Point3& c) {
-  const Point3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  const Point3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-  const Point3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const Point3 n = triangle_normal(a, b, c);
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 0)) return std::nullopt;
   return Point3{n[0] / len, n[1] / len, n[2] / len};

@@ -45,14 +45,14 @@ Mesher::CellFacets Mesher::restricted_facets_of(CH c) const {
   return out;
 }
 
-// Four unweighted surface samples and no restricted facet: a tet across a
-// volume thinner than the samples' spacing.
-bool Mesher::slab(CH c) const {
+// Whether all four vertices are unweighted surface samples (with no
+// restricted facet: a tet across a volume thinner than their spacing).
+bool Mesher::unweighted_samples(CH c) const {
   for (int i = 0; i < 4; ++i) {
     const VertexRecord& r = records_[c->vertex(i)->info().id];
     if (r.dim != 2 || r.radius > 0) return false;
   }
-  return restricted_facets_of(c).empty();
+  return true;
 }
 
 namespace {
@@ -87,11 +87,13 @@ std::vector<Mesher::FlatTet> Mesher::flat_tets(double bound) const {
     if (c->info().id < 0) continue;
     const double angle = cell_dihedral(c);
     if (angle >= bound) continue;
-    if (!folds(restricted_facets_of(c)) && !(angle < kSlabBound && slab(c))) continue;
+    const CellFacets facets = restricted_facets_of(c);
+    const bool across = facets.empty() && angle < kSlabBound && unweighted_samples(c);
+    if (!across && !folds(facets)) continue;
     std::array<int, 4> ids;
     for (int i = 0; i < 4; ++i) ids[i] = c->vertex(i)->info().id;
     std::sort(ids.begin(), ids.end());
-    flat.push_back({angle, ids, c});
+    flat.push_back({angle, ids, c, across});
   }
   std::sort(flat.begin(), flat.end(), [](const FlatTet& a, const FlatTet& b) {
     return std::tie(a.angle, a.ids) < std::tie(b.angle, b.ids);
@@ -128,15 +130,15 @@ int Mesher::refine_surface_slivers(double bound) {
     for (int i = 0; i < 4; ++i) now[i] = t.cell->vertex(i)->info().id;
     std::sort(now.begin(), now.end());
     if (now != t.ids) continue;
-    const bool across = restricted_facets_of(t.cell).empty();  // a slab's: no facet of its own
+    // A slab's tet has no facet of its own: the facets around its vertices.
     around.assign(1, t.cell);
-    if (across) {
+    if (t.across) {
       around.clear();
       for (int i = 0; i < 4; ++i) rt_.incident_cells(t.cell->vertex(i), std::back_inserter(around));
     }
     double size = 0;
     const std::optional<Hit> h = largest_hit(around, &size);
-    if (!h || (!across && size <= surface_sliver_floor(t.cell, h->x))) continue;
+    if (!h || (!t.across && size <= surface_sliver_floor(t.cell, h->x))) continue;
     if (insert_point(h->x, refinement_record(h->x, 2, h->patch), t.cell, nullptr) == VH()) continue;
     ++inserted;
   }

@@ -238,11 +238,12 @@ class Mesher {
     double angle;
     std::array<int, 4> ids;
     CH cell;
+    bool across;  // a slab's (no facet of its own), not a fold's
   };
   std::vector<FlatTet> flat_tets(double bound) const;
   std::optional<Hit> largest_hit(const std::vector<CH>& cells, double* size) const;
   double surface_sliver_floor(CH c, const Point3& x) const;
-  bool slab(CH c) const;
+  bool unweighted_samples(CH c) const;
 
   // --- output (output.cpp)
   void output();
