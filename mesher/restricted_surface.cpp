@@ -113,13 +113,9 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   }
   Hits h = restrict_facet(f);
   Hits before;
-  if (old) {
-    for (auto& o : *old)
-      if (o.first == k && !o.second.empty()) {
-        before = std::move(o.second);
-        o.first = Key{-1, -1, -1};  // consumed
-        break;
-      }
+  if (old) {  // sorted by key; an entry is consumed by taking its hits
+    auto o = std::lower_bound(old->begin(), old->end(), k, [](const auto& e, const Key& x) { return e.first < x; });
+    if (o != old->end() && o->first == k) before = std::move(o->second);  // leaves it empty
   }
   if (!old || !same_patches(h, before)) {
     for (int v : k) mark_dirty(v);

@@ -103,6 +103,9 @@ void Mesher::take_restricted(CH c, OldFacets& old) {
 // CGAL's operations; cleared again below).
 void Mesher::store_cells_facets(const std::vector<CH>& cells, OldFacets& old) {
   surface_changed_ = false;
+  // store_facet() looks its key up by bisection (keys are unique: a facet
+  // is taken from the table once).
+  std::sort(old.begin(), old.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (CH c : cells) {
     c->tds_data().mark_processed();
     for (int i = 0; i < 4; ++i)
@@ -114,7 +117,7 @@ void Mesher::store_cells_facets(const std::vector<CH>& cells, OldFacets& old) {
 std::vector<Key> Mesher::gone(const OldFacets& old) {
   std::vector<Key> keys;
   for (const auto& [k, h] : old)
-    if (k[0] >= 0) keys.push_back(k);
+    if (!h.empty()) keys.push_back(k);
   return keys;
 }
 
