@@ -82,7 +82,7 @@ class Domain final : public SizingOracle {
         points.emplace_back(q->target(), tri);
       }
     };
-    if (!grid_.empty() && grid_.candidates(s.bbox(), candidates_, 4096)) {
+    if (!grid_.empty() && grid_.candidates(s, candidates_, 4096)) {
       const K k;
       for (int t : candidates_)
         if (k.do_intersect_3_object()(s, tris_[t])) add(k.intersect_3_object()(s, tris_[t]), t);

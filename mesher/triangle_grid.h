@@ -14,6 +14,7 @@
 
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
 
 namespace delpsc::mesher {
 
@@ -97,6 +98,18 @@ class TriangleGrid {
   // (and nothing in `out`) when `box` spans more than max_cells cells, for
   // which the AABB tree is the better tool.
   bool candidates(const CGAL::Bbox_3& box, std::vector<int>& out, long max_cells = 64) const {
+    return collect(box, nullptr, out, max_cells);
+  }
+
+  // The same for a segment, from the cells of its box whose box (widened by
+  // a hundredth of a side, as in build()) the segment meets: a long
+  // diagonal segment's box holds many cells of surface far from it.
+  bool candidates(const K::Segment_3& s, std::vector<int>& out, long max_cells = 64) const {
+    return collect(s.bbox(), &s, out, max_cells);
+  }
+
+ private:
+  bool collect(const CGAL::Bbox_3& box, const K::Segment_3* seg, std::vector<int>& out, long max_cells) const {
     out.clear();
     if (empty()) return true;
     long a[3], b[3];
@@ -116,20 +129,29 @@ class TriangleGrid {
           if (w == c1 >> 6 && (c1 & 63) != 63) bits &= (uint64_t(1) << ((c1 & 63) + 1)) - 1;
           if (!bits) continue;
           if (!ranked) r = rank_[w] + popcount(occupied_[w] & ((bits & (~bits + 1)) - 1)), ranked = true;
-          for (; bits; bits &= bits - 1, ++r)
+          for (; bits; bits &= bits - 1, ++r) {
+            if (seg && !meets_cell(*seg, x, y, (((w << 6) | __builtin_ctzll(bits)) - index(x, y, 0)))) continue;
             for (uint32_t k = start_[r]; k < start_[r + 1]; ++k) {
               const int t = list_[k];
               if (stamp_[t] == round_) continue;
               stamp_[t] = round_;
               if (CGAL::do_overlap(boxes_[t], box)) out.push_back(t);
             }
+          }
         }
       }
     std::sort(out.begin(), out.end());
     return true;
   }
 
- private:
+  // Whether segment s meets cell (x, y, z), widened as in build().
+  bool meets_cell(const K::Segment_3& s, long x, long y, long z) const {
+    const double m = 0.01 * h_;
+    const CGAL::Bbox_3 cb(o_[0] + x * h_ - m, o_[1] + y * h_ - m, o_[2] + z * h_ - m, o_[0] + (x + 1) * h_ + m,
+                          o_[1] + (y + 1) * h_ + m, o_[2] + (z + 1) * h_ + m);
+    return CGAL::do_intersect(s, cb);
+  }
+
   // Set bits of x (inline: the portable build has no popcnt instruction,
   // and the compiler's builtin would call libgcc). Once per run of cells.
   static uint32_t popcount(uint64_t x) {

@@ -52,6 +52,20 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
 // the child's wall time and maximum RSS when the report lacks them.
 // start_kb: the process's peak before meshing began (0 when the report
 // does not say), so that peak - start is the meshing's own memory.
+// Of a run's meshing time, the seconds of sliver removal after refinement
+// (DelPSC's surface-sliver points, exudation, relocation and Steiner
+// points; CGAL's perturb and exude): 0 for a tool that removes none.
+double optimise_seconds(const json& report) {
+  if (report.is_null()) return 0;
+  const json& sec = report.value("seconds", json());
+  if (sec.is_object()) {
+    double s = 0;
+    for (const char* phase : {"surface_slivers", "exude", "relocate", "steiner"}) s += sec.value(phase, 0.0);
+    return s;
+  }
+  return report.value("seconds_optimise", 0.0);
+}
+
 void tool_figures(const json& report, const ChildResult& child, double& seconds, double& peak_kb,
                   double& start_kb) {
   seconds = child.seconds;
@@ -195,7 +209,7 @@ json run_bench(const BenchOptions& options) {
         const std::string tool_input = on_delpsc_mesh ? delpsc_mesh : input;
         const std::string output = dir + "/" + tool + "-" + number_text(lambda_rel) + (tool.rfind("delpsc", 0) == 0 ? ".vtu" : ".mesh");
         const std::string report_path = output + ".report.json";
-        std::vector<double> seconds, peaks, walls, starts;
+        std::vector<double> seconds, peaks, walls, starts, optimise;
         json row = {{"case", name}, {"lambda_rel", lambda_rel}, {"tool", tool}};
         ChildResult last;
         for (int r = 0; r < options.repeats; ++r) {
@@ -217,6 +231,7 @@ json run_bench(const BenchOptions& options) {
           peaks.push_back(kb);
           starts.push_back(start_kb);
           walls.push_back(last.seconds);
+          optimise.push_back(optimise_seconds(read_json_file(report_path)));
         }
         if (seconds.size() != static_cast<size_t>(options.repeats)) {
           row["status"] = last.describe();
@@ -229,6 +244,7 @@ json run_bench(const BenchOptions& options) {
         row["status"] = "ok";
         row["mesh_seconds"] = median(seconds);
         row["wall_seconds"] = median(walls);
+        row["optimise_seconds"] = median(optimise);
         row["peak_rss_kb"] = median(peaks);
         row["peak_rss_start_kb"] = median(starts);
         row["repeats"] = options.repeats;
@@ -282,20 +298,26 @@ json run_bench(const BenchOptions& options) {
     }
   }
   // Plot: time against vertices per tool across the size sweep.
-  std::map<std::string, Series> per_tool;
+  std::map<std::string, Series> per_tool, per_tool_memory;
   for (const json& row : bench["rows"]) {
     if (row.value("status", "") != "ok") continue;
     Series& s = per_tool[row["tool"]];
     s.name = row["tool"];
     s.x.push_back(row["vertices"].get<double>());
     s.y.push_back(row["mesh_seconds"].get<double>());
+    Series& m = per_tool_memory[row["tool"]];
+    m.name = row["tool"];
+    m.x.push_back(row["vertices"].get<double>());
+    m.y.push_back(row["peak_rss_kb"].get<double>() / 1024);
   }
-  std::vector<Series> series;
+  std::vector<Series> series, memory;
   for (auto& [_, s] : per_tool) series.push_back(s);
+  for (auto& [_, m] : per_tool_memory) memory.push_back(m);
   std::ostringstream html;
   html << "<!doctype html><html><head><meta charset=\"utf-8\"><title>delpsc bench</title></head><body>\n"
        << "<h1>Comparative benchmark</h1>\n"
-       << svg_loglog("meshing time against vertices", "vertices", "seconds", series) << "\n<pre>" << bench_table(bench)
+       << svg_loglog("meshing time against vertices", "vertices", "seconds", series) << "\n"
+       << svg_loglog("peak memory against vertices", "vertices", "MiB", memory) << "\n<pre>" << bench_table(bench)
        << "</pre>\n<h2>Smallest dihedral angle of each tetrahedron</h2>\n" << dihedral_plots(bench["rows"])
        << "\n</body></html>\n";
   write_text_atomically(options.out_dir + "/bench.html", html.str());
@@ -347,6 +369,62 @@ void ceiling_lines(std::ostringstream& t, const json& bench) {
     t << "ceiling: " << r.value("case", "") << " " << number_text(r.value("lambda_rel", 0.0))
       << ": DelPSC's vertices per second are " << std::setprecision(1) << 100 / ratio
       << "% of CGAL's Regular_triangulation_3 inserting its points\n";
+  }
+}
+
+const json* find_row(const json& bench, const std::string& tool, const json& like) {
+  for (const json& r : bench["rows"])
+    if (r.value("tool", "") == tool && r["case"] == like["case"] && r["lambda_rel"] == like["lambda_rel"] &&
+        r.value("status", "") == "ok")
+      return &r;
+  return nullptr;
+}
+
+double rate(const json& r, double seconds) { return r.value("vertices", 0.0) / std::max(1e-9, seconds); }
+
+// Like against like, as vertices per second (the counts differ a little):
+// DelPSC's refinement alone (its time less sliver removal) against cgal,
+// which removes no slivers; DelPSC whole against cgal-opt, both with their
+// sliver removal.
+void matched_lines(std::ostringstream& t, const json& bench) {
+  for (const json& d : bench["rows"]) {
+    if (d.value("tool", "") != "delpsc" || d.value("status", "") != "ok") continue;
+    const double whole = d.value("mesh_seconds", 0.0);
+    const double refine = whole - d.value("optimise_seconds", 0.0);
+    const json* c = find_row(bench, "cgal", d);
+    const json* o = find_row(bench, "cgal-opt", d);
+    if (!c && !o) continue;
+    t << "matched: " << d.value("case", "") << " " << number_text(d.value("lambda_rel", 0.0)) << ":"
+      << std::setprecision(2);
+    if (c)
+      t << " refinement " << refine << " s, DelPSC " << rate(d, refine) / rate(*c, c->value("mesh_seconds", 0.0))
+        << "x cgal's vertices per second;";
+    if (o)
+      t << " with sliver removal " << whole << " s, DelPSC " << rate(d, whole) / rate(*o, o->value("mesh_seconds", 0.0))
+        << "x cgal-opt's;";
+    t << "\n";
+  }
+}
+
+// Time per vertex across a size sweep, per tool and case, smallest run
+// first, and its spread from 10k vertices on (largest over smallest).
+void scaling_lines(std::ostringstream& t, const json& bench) {
+  std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, double>>> runs;
+  for (const json& r : bench["rows"])
+    if (r.value("status", "") == "ok" && r.value("tool", "") != "rt3-ceiling")
+      runs[{r.value("tool", ""), r.value("case", "")}].push_back(
+          {r.value("vertices", 0.0), 1e6 * r.value("mesh_seconds", 0.0) / std::max(1.0, r.value("vertices", 0.0))});
+  for (auto& [key, v] : runs) {
+    if (v.size() < 2) continue;
+    std::sort(v.begin(), v.end());
+    t << "time per vertex: " << key.first << " " << key.second << ":" << std::setprecision(0);
+    double lo = 1e300, hi = 0;
+    for (const auto& [n, us] : v) {
+      t << " " << n << " v " << us << " us;";
+      if (n >= 1e4) lo = std::min(lo, us), hi = std::max(hi, us);
+    }
+    if (hi > 0 && lo < 1e300) t << std::setprecision(2) << " from 10k vertices the largest is " << hi / lo << "x the smallest";
+    t << "\n";
   }
 }
 
@@ -427,6 +505,8 @@ std::string bench_table(const json& bench) {
   t << "\n";
   speed_table(t, bench);
   ceiling_lines(t, bench);
+  matched_lines(t, bench);
+  scaling_lines(t, bench);
   t << "\n";
   quality_table(t, bench);
   if (bench.contains("verify_verdicts") && !bench["verify_verdicts"].empty()) {
