@@ -16,6 +16,8 @@
 // cells is first judged on a local regular triangulation around v.
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 
 #include "mesher/detail/mesher.h"
 #include "mesher/tet_quality.h"
@@ -36,35 +38,46 @@ constexpr double kApexSteps[] = {0.15, 0.3, 0.5};
 
 using LocalRT = CGAL::Regular_triangulation_3<Traits>;
 
-// The smallest dihedral angle of x's cells in the regular triangulation of
-// the vertices of v's star and of the cells around it, v at x: the move's
-// quality when no farther vertex matters (a guess, cheaper than the move
-// and its undo); -1 when x's cells reach that set's hull (no guess).
-double local_quality(const RT& rt, VH vh, const std::vector<CH>& star, const Point3& x) {
-  std::vector<std::pair<int, VH>> near;
-  for (CH c : star)
-    for (int i = 0; i < 4; ++i) {
-      const CH n = c->neighbor(i);
-      for (int j = 0; j < 4; ++j) {
-        const VH u = n->vertex(j);
-        if (u != vh && !rt.is_infinite(u)) near.emplace_back(u->info().id, u);
+// The regular triangulation of the vertices of v's star and of the cells
+// around it, without v (built once for all of v's candidates). quality_at(x)
+// is the smallest dihedral angle of x's cells in a copy of it with x added:
+// the move's quality when no farther vertex matters (a guess, cheaper than
+// the move and its undo); -1 when x's cells reach that set's hull (no
+// guess).
+class LocalStar {
+ public:
+  LocalStar(const RT& rt, VH vh, const std::vector<CH>& star) {
+    std::vector<std::pair<int, VH>> near;
+    for (CH c : star)
+      for (int i = 0; i < 4; ++i) {
+        const CH n = c->neighbor(i);
+        for (int j = 0; j < 4; ++j) {
+          const VH u = n->vertex(j);
+          if (u != vh && !rt.is_infinite(u)) near.emplace_back(u->info().id, u);
+        }
       }
-    }
-  std::sort(near.begin(), near.end());  // by id: a fixed insertion order
-  near.erase(std::unique(near.begin(), near.end()), near.end());
-  LocalRT local;
-  for (const auto& [id, u] : near) local.insert(u->point());
-  const LocalRT::Vertex_handle xh = local.insert(WP(to_cgal(x), 0.0));
-  std::vector<LocalRT::Cell_handle> cells;
-  local.incident_cells(xh, std::back_inserter(cells));
-  double q = 180;
-  for (LocalRT::Cell_handle c : cells) {
-    if (local.is_infinite(c)) return -1;
-    const auto p = [&](int i) { return from_cgal(c->vertex(i)->point().point()); };
-    q = std::min(q, min_dihedral_deg(p(0), p(1), p(2), p(3)));
+    std::sort(near.begin(), near.end());  // by id: a fixed insertion order
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (const auto& [id, u] : near) base_.insert(u->point());
   }
-  return q;
-}
+
+  double quality_at(const Point3& x) const {
+    LocalRT local(base_);
+    const LocalRT::Vertex_handle xh = local.insert(WP(to_cgal(x), 0.0));
+    std::vector<LocalRT::Cell_handle> cells;
+    local.incident_cells(xh, std::back_inserter(cells));
+    double q = 180;
+    for (LocalRT::Cell_handle c : cells) {
+      if (local.is_infinite(c)) return -1;
+      const auto p = [&](int i) { return from_cgal(c->vertex(i)->point().point()); };
+      q = std::min(q, min_dihedral_deg(p(0), p(1), p(2), p(3)));
+    }
+    return q;
+  }
+
+ private:
+  LocalRT base_;
+};
 
 using V3d = std::array<double, 3>;
 V3d sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
@@ -212,6 +225,8 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
   MeshStats& stats = result_.stats;
   size_t tried = 0;
   changed.clear();
+  // Per vertex of the sliver: a move undone gives the same cells back.
+  std::map<int, std::unique_ptr<LocalStar>> locals;
   for (const Relocation& c : candidates) {
     if (tried == kTries) break;
     if (budget[c.v].tries >= kMaxTriesPerPoint || !may_move_to(c.v, c.x)) continue;
@@ -222,7 +237,9 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
     // a star inside its volume (the local cells have no labels).
     const bool inside = std::all_of(star_.begin(), star_.end(), [](CH s) { return s->info().id >= 0; });
     if (!stays && inside) {
-      const double guess = local_quality(rt_, records_[c.v].vh, star_, c.x);
+      auto& local = locals[c.v];
+      if (!local) local = std::make_unique<LocalStar>(rt_, records_[c.v].vh, star_);
+      const double guess = local->quality_at(c.x);
       if (guess >= 0 && !(guess > labelled_quality(star_))) {
         ++stats.relocate_guessed_worse;
         continue;

@@ -479,13 +479,17 @@ void verdict_table(std::ostringstream& t, const json& bench) {
     if (std::find(runs.begin(), runs.end(), run) == runs.end()) runs.push_back(run);
     cell[{run, tool}] = verdict_cell(r);
   }
+  // Each column as wide as its longest cell (every check failing is 40).
+  std::map<std::string, size_t> width;
+  for (const std::string& tool : tools) width[tool] = tool.size() + 2;
+  for (const auto& [key, text] : cell) width[key.second] = std::max(width[key.second], text.size() + 2);
   t << "who keeps the topology (every check of delpsc verify):\n" << std::left << std::setw(kCaseWidth) << "case"
     << std::setw(8) << "lambda";
-  for (const std::string& tool : tools) t << std::setw(24) << tool;
+  for (const std::string& tool : tools) t << std::setw(static_cast<int>(width[tool])) << tool;
   t << "\n";
   for (const auto& run : runs) {
     t << std::setw(kCaseWidth) << run.first << std::setw(8) << number_text(run.second);
-    for (const std::string& tool : tools) t << std::setw(24) << cell[{run, tool}];
+    for (const std::string& tool : tools) t << std::setw(static_cast<int>(width[tool])) << cell[{run, tool}];
     t << "\n";
   }
   t << std::right;

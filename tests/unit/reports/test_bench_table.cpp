@@ -71,6 +71,15 @@ TEST(BenchTable, VerdictTableComesFirst) {
   EXPECT_LT(line.find("keeps"), line.find("fails")) << "columns in the order the tools ran";
 }
 
+// A cell naming every failing check still leaves a space before the next.
+TEST(BenchTable, VerdictColumnsFitTheirLongestCell) {
+  nlohmann::json c = row("cgal", 0.03), g = row("gmsh", 0.03);
+  c["verify"] = {{"boundary", "fail"}, {"manifold", "fail"}, {"topology", "fail"}, {"vertices", "fail"}};
+  g["verify"] = {{"boundary", "fail"}, {"manifold", "fail"}, {"topology", "fail"}, {"vertices", "fail"}};
+  const std::string table = bench_table({{"rows", {c, g}}});
+  EXPECT_NE(table.find("fails boundary,manifold,topology,vertices  fails"), std::string::npos) << table;
+}
+
 // The ceiling: DelPSC's rate as a share of the regular triangulation's alone.
 TEST(BenchTable, CeilingLineGivesDelpscsShare) {
   nlohmann::json d = row("delpsc", 0.03), c = row("rt3-ceiling", 0.03);
@@ -80,6 +89,42 @@ TEST(BenchTable, CeilingLineGivesDelpscsShare) {
       << table;
   EXPECT_EQ(table.substr(0, table.find("\n\n")).find("rt3-ceiling"), std::string::npos)
       << "not a mesher: no column in the verdict table\n" << table;
+}
+
+// Like against like: DelPSC's refinement (its time less sliver removal)
+// against cgal, DelPSC whole against cgal-opt, as vertices per second.
+TEST(BenchTable, MatchedLinesCompareLikeWithLike) {
+  nlohmann::json d = row("delpsc", 0.03), c = row("cgal", 0.03), o = row("cgal-opt", 0.03);
+  d["mesh_seconds"] = 4.0;
+  d["optimise_seconds"] = 3.0;  // refinement: 1 s
+  c["mesh_seconds"] = 2.0;
+  o["mesh_seconds"] = 6.0;
+  o["vertices"] = 8000;  // twice DelPSC's vertices in 1.5 times its time
+  const std::string table = bench_table({{"rows", {d, c, o}}});
+  EXPECT_NE(table.find("matched: fandisk 0.03: refinement 1.00 s, DelPSC 2.00x cgal's vertices per second;"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("with sliver removal 4.00 s, DelPSC 0.75x cgal-opt's;"), std::string::npos) << table;
+  nlohmann::json alone = row("delpsc", 0.03);
+  EXPECT_EQ(bench_table({{"rows", {alone}}}).find("matched:"), std::string::npos) << "no peer, no line";
+}
+
+// A sweep: time per vertex per tool and case, smallest run first, and the
+// spread from 10k vertices on; runs below 10k are shown but not counted.
+TEST(BenchTable, ScalingLineGivesTheSpreadFrom10kVertices) {
+  nlohmann::json a = row("delpsc", 0.03), b = row("delpsc", 0.01), c = row("delpsc", 0.005);
+  a["vertices"] = 2000;  // 500 us a vertex: below 10k, not in the spread
+  a["mesh_seconds"] = 1.0;
+  b["vertices"] = 20000;  // 100 us
+  b["mesh_seconds"] = 2.0;
+  c["vertices"] = 100000;  // 150 us
+  c["mesh_seconds"] = 15.0;
+  const std::string table = bench_table({{"rows", {c, a, b}}});
+  EXPECT_NE(table.find("time per vertex: delpsc fandisk: 2000 v 500 us; 20000 v 100 us; 100000 v 150 us; from 10k "
+                       "vertices the largest is 1.50x the smallest"),
+            std::string::npos)
+      << table;
+  EXPECT_EQ(bench_table({{"rows", {a}}}).find("time per vertex:"), std::string::npos) << "one size, no sweep";
 }
 
 TEST(BenchTable, KnowsCgalOpt) {
