@@ -4,8 +4,7 @@
 // near a protecting ball.
 #include <algorithm>
 #include <cmath>
-#include <deque>
-#include <queue>
+#include <cstdint>
 #include <set>
 
 #include "mesher/detail/mesher.h"
@@ -42,13 +41,36 @@ namespace {
 // is in use with the same vertices (only points are added here, so a tet
 // once destroyed never returns).
 struct TetItem {
-  double ratio;
+  uint64_t order;  // z_order() of its orthocenter
   std::array<int, 4> ids;
   CH cell;
 };
-struct LowerRatio {
-  bool operator()(const TetItem& a, const TetItem& b) const { return std::tie(a.ratio, a.ids) < std::tie(b.ratio, b.ids); }
-};
+bool before(const TetItem& a, const TetItem& b) { return std::tie(a.order, a.ids) < std::tie(b.order, b.ids); }
+
+// Bits 0..20 of v spread to every third bit.
+uint64_t spread(uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffull;
+  v = (v | v << 16) & 0x1f0000ff0000ffull;
+  v = (v | v << 8) & 0x100f00f00f00f00full;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+  v = (v | v << 2) & 0x1249249249249249ull;
+  return v;
+}
+
+// A point's place along a Z-order curve over the box of centre mid and
+// diagonal diag (clamped to it): the skinny tetrahedra found together are
+// refined in this order, so that one insertion touches cells next to the
+// previous one's, in memory the cache still holds, not the worst
+// tetrahedron anywhere.
+uint64_t z_order(const Point3& x, const Point3& mid, double diag) {
+  uint64_t key = 0;
+  for (int d = 0; d < 3; ++d) {
+    const double t = std::clamp((x[d] - mid[d]) / diag + 0.5, 0.0, 1.0);
+    key |= spread(static_cast<uint64_t>(t * 2097151.0)) << d;
+  }
+  return key;
+}
 
 }  // namespace
 
@@ -67,9 +89,10 @@ bool Mesher::refine_encroached(const Encroached& enc, CH hint, bool* surface_cha
 bool Mesher::mesh3(bool* surface_changed) {
   phase_ = "volume";
   label_cells();
-  // On a deque: it grows by blocks, never to twice its size with the old
-  // array still held (the same heap operations, so the same order).
-  std::priority_queue<TetItem, std::deque<TetItem>, LowerRatio> queue;
+  // Rounds: the skinny tetrahedra of a round in Z-order; those its
+  // insertions make (and those waiting for an encroached facet) go to the
+  // next round.
+  std::vector<TetItem> batch, next;
   auto consider = [&](CH c) {
     if (rt_.is_infinite(c) || c->info().id < 0) return;
     std::array<int, 4> ids;
@@ -81,40 +104,41 @@ bool Mesher::mesh3(bool* surface_changed) {
         emin = std::min(emin, CGAL::to_double(CGAL::squared_distance(c->vertex(i)->point().point(),
                                                                      c->vertex(j)->point().point())));
     }
-    const double r2 = power_distance(ortho(c), c->vertex(0)->point());
+    const P3 o = ortho(c);
+    const double r2 = power_distance(o, c->vertex(0)->point());
     const double ratio = std::sqrt(std::max(0.0, r2) / emin);
     if (ratio <= params_.criteria.rho) return;
     std::sort(ids.begin(), ids.end());
-    queue.push({ratio, ids, c});
+    next.push_back({z_order(from_cgal(o), mid_, diag_), ids, c});
   };
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) consider(c);
   std::set<std::array<int, 4>> rejected;
-  while (!queue.empty()) {
+  // One tetrahedron: refined (its orthocenter, or the surface it encroaches),
+  // skipped, or gone; false when the budget is spent.
+  auto refine = [&](const TetItem& item) {
     if (out_of_budget()) return false;
-    const TetItem item = queue.top();
-    queue.pop();
     const auto& id = item.ids;
     CH c = item.cell;
-    if (!rt_.tds().cells().is_used(c)) continue;
+    if (!rt_.tds().cells().is_used(c)) return true;
     std::array<int, 4> now;
     for (int i = 0; i < 4; ++i) now[i] = c->vertex(i)->info().id;
     std::sort(now.begin(), now.end());
-    if (now != id) continue;
-    if (rejected.count(id)) continue;
+    if (now != id) return true;
+    if (rejected.count(id)) return true;
     const int label = c->info().id;
-    if (label < 0) continue;
+    if (label < 0) return true;
     const P3 o = ortho(c);
     const Point3 x = from_cgal(o);
     auto skip = [&] {
       ++result_.stats.skipped_tet;
       rejected.insert(id);
     };
-    if (near_protecting_ball(x)) { skip(); continue; }
+    if (near_protecting_ball(x)) { skip(); return true; }
     const WP wp(o, 0.0);
     RT::Locate_type lt;
     int li, lj;
     CH at = rt_.locate(wp, lt, li, lj, c);
-    if (lt == RT::VERTEX) { skip(); continue; }
+    if (lt == RT::VERTEX) { skip(); return true; }
     std::vector<Facet>& bfacets = conflict_boundary_;
     std::vector<Facet>& ifacets = conflict_internal_;
     std::vector<CH>& cells = conflict_cells_;
@@ -122,7 +146,7 @@ bool Mesher::mesh3(bool* surface_changed) {
     ifacets.clear();
     cells.clear();
     rt_.find_conflicts(wp, at, std::back_inserter(bfacets), std::back_inserter(cells), std::back_inserter(ifacets));
-    if (cells.empty()) { skip(); continue; }
+    if (cells.empty()) { skip(); return true; }
     // Encroachment: a restricted triangle inside the cavity is destroyed;
     // one on its boundary changes when o is in its surface Delaunay ball.
     // The largest such triangle is refined instead (its surface point), and
@@ -148,19 +172,27 @@ bool Mesher::mesh3(bool* surface_changed) {
       if (rt_.is_infinite(k) || k->info().id != label) crosses = true;
     if (enc.hit) {
       if (refine_encroached(enc, c, surface_changed)) {
-        queue.push(item);  // still there if the cavity missed it
+        next.push_back(item);  // still there if the cavity missed it
         for (CH s : star_) consider(s);
       } else {
         skip();
       }
-      continue;
+      return true;
     }
-    if (crosses) { skip(); continue; }
+    if (crosses) { skip(); return true; }
     insert_in_zone(x, refinement_record(x, 3, label), cells, bfacets.front(), surface_changed);
     ++result_.stats.inserted_tet;
     // star_: v's cells, as insert_in_zone() found them.
     for (CH s : star_) s->info().id = label;
     for (CH s : star_) consider(s);
+    return true;
+  };
+  while (!next.empty()) {
+    batch.swap(next);
+    next.clear();
+    std::sort(batch.begin(), batch.end(), before);
+    for (const TetItem& item : batch)
+      if (!refine(item)) return false;
   }
   return true;
 }
