@@ -8,6 +8,7 @@
 #include <set>
 
 #include "mesher/detail/mesher.h"
+#include "mesher/z_order.h"
 
 namespace delpsc::mesher {
 
@@ -46,31 +47,6 @@ struct TetItem {
   CH cell;
 };
 bool before(const TetItem& a, const TetItem& b) { return std::tie(a.order, a.ids) < std::tie(b.order, b.ids); }
-
-// Bits 0..20 of v spread to every third bit.
-uint64_t spread(uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffull;
-  v = (v | v << 16) & 0x1f0000ff0000ffull;
-  v = (v | v << 8) & 0x100f00f00f00f00full;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ull;
-  v = (v | v << 2) & 0x1249249249249249ull;
-  return v;
-}
-
-// A point's place along a Z-order curve over the box of centre mid and
-// diagonal diag (clamped to it): the skinny tetrahedra found together are
-// refined in this order, so that one insertion touches cells next to the
-// previous one's, in memory the cache still holds, not the worst
-// tetrahedron anywhere.
-uint64_t z_order(const Point3& x, const Point3& mid, double diag) {
-  uint64_t key = 0;
-  for (int d = 0; d < 3; ++d) {
-    const double t = std::clamp((x[d] - mid[d]) / diag + 0.5, 0.0, 1.0);
-    key |= spread(static_cast<uint64_t>(t * 2097151.0)) << d;
-  }
-  return key;
-}
 
 }  // namespace
 
