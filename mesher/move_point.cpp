@@ -11,19 +11,9 @@
 #include <stdexcept>
 
 #include "mesher/detail/mesher.h"
+#include "mesher/detail/old_facets.h"
 
 namespace delpsc::mesher {
-namespace {
-
-bool key_less(const std::pair<Key, Hits>& a, const std::pair<Key, Hits>& b) { return a.first < b.first; }
-
-// The entry of `facets` (sorted by key) with key k and hits left, or null.
-std::pair<Key, Hits>* find_key(std::vector<std::pair<Key, Hits>>& facets, const Key& k) {
-  auto it = std::lower_bound(facets.begin(), facets.end(), std::pair<Key, Hits>{k, Hits()}, key_less);
-  return it != facets.end() && it->first == k && !it->second.empty() ? &*it : nullptr;
-}
-
-}  // namespace
 
 // Moves v to x; `old` receives the restricted facets of the cells replaced
 // (sorted by key), old_quality (when asked) their smallest labelled dihedral

@@ -7,6 +7,7 @@
 #include <boost/container/small_vector.hpp>
 
 #include "mesher/detail/mesher.h"
+#include "mesher/detail/old_facets.h"
 #include "mesher/tet_quality.h"
 
 namespace delpsc::mesher {
@@ -113,10 +114,8 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   }
   Hits h = restrict_facet(f);
   Hits before;
-  if (old) {  // sorted by key; an entry is consumed by taking its hits
-    auto o = std::lower_bound(old->begin(), old->end(), k, [](const auto& e, const Key& x) { return e.first < x; });
-    if (o != old->end() && o->first == k) before = std::move(o->second);  // leaves it empty
-  }
+  if (old)  // sorted by key; an entry is consumed by taking its hits (which leaves it empty)
+    if (auto* o = find_key(*old, k)) before = std::move(o->second);
   if (!old || !same_patches(h, before)) {
     for (int v : k) mark_dirty(v);
     if (old) surface_changed_ = true;

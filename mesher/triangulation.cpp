@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "mesher/detail/mesher.h"
+#include "mesher/detail/old_facets.h"
 
 namespace delpsc::mesher {
 
@@ -105,7 +106,7 @@ void Mesher::store_cells_facets(const std::vector<CH>& cells, OldFacets& old) {
   surface_changed_ = false;
   // store_facet() looks its key up by bisection (keys are unique: a facet
   // is taken from the table once).
-  std::sort(old.begin(), old.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(old.begin(), old.end(), key_less);
   for (CH c : cells) {
     c->tds_data().mark_processed();
     for (int i = 0; i < 4; ++i)

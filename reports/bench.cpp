@@ -48,10 +48,6 @@ std::vector<std::string> tool_command(const std::string& tool, const std::string
           "--report", report, "--time-limit", number_text(time_limit)};
 }
 
-// Seconds and peak memory of the meshing itself, from the tool's report;
-// the child's wall time and maximum RSS when the report lacks them.
-// start_kb: the process's peak before meshing began (0 when the report
-// does not say), so that peak - start is the meshing's own memory.
 // Of a run's meshing time, the seconds of sliver removal after refinement
 // (DelPSC's surface-sliver points, exudation, relocation and Steiner
 // points; CGAL's perturb and exude): 0 for a tool that removes none.
@@ -66,6 +62,10 @@ double optimise_seconds(const json& report) {
   return report.value("seconds_optimise", 0.0);
 }
 
+// Seconds and peak memory of the meshing itself, from the tool's report;
+// the child's wall time and maximum RSS when the report lacks them.
+// start_kb: the process's peak before meshing began (0 when the report
+// does not say), so that peak - start is the meshing's own memory.
 void tool_figures(const json& report, const ChildResult& child, double& seconds, double& peak_kb,
                   double& start_kb) {
   seconds = child.seconds;
@@ -226,12 +226,13 @@ json run_bench(const BenchOptions& options) {
           }
           if (last.outcome != ChildResult::Outcome::Exited || last.exit_code != 0) break;
           double s = 0, kb = 0, start_kb = 0;
-          tool_figures(read_json_file(report_path), last, s, kb, start_kb);
+          const json report = read_json_file(report_path);
+          tool_figures(report, last, s, kb, start_kb);
           seconds.push_back(s);
           peaks.push_back(kb);
           starts.push_back(start_kb);
           walls.push_back(last.seconds);
-          optimise.push_back(optimise_seconds(read_json_file(report_path)));
+          optimise.push_back(optimise_seconds(report));
         }
         if (seconds.size() != static_cast<size_t>(options.repeats)) {
           row["status"] = last.describe();
@@ -299,16 +300,16 @@ json run_bench(const BenchOptions& options) {
   }
   // Plot: time against vertices per tool across the size sweep.
   std::map<std::string, Series> per_tool, per_tool_memory;
-  for (const json& row : bench["rows"]) {
-    if (row.value("status", "") != "ok") continue;
-    Series& s = per_tool[row["tool"]];
+  auto add = [](std::map<std::string, Series>& to, const json& row, double y) {
+    Series& s = to[row["tool"]];
     s.name = row["tool"];
     s.x.push_back(row["vertices"].get<double>());
-    s.y.push_back(row["mesh_seconds"].get<double>());
-    Series& m = per_tool_memory[row["tool"]];
-    m.name = row["tool"];
-    m.x.push_back(row["vertices"].get<double>());
-    m.y.push_back(row["peak_rss_kb"].get<double>() / 1024);
+    s.y.push_back(y);
+  };
+  for (const json& row : bench["rows"]) {
+    if (row.value("status", "") != "ok") continue;
+    add(per_tool, row, row["mesh_seconds"].get<double>());
+    add(per_tool_memory, row, row["peak_rss_kb"].get<double>() / 1024);
   }
   std::vector<Series> series, memory;
   for (auto& [_, s] : per_tool) series.push_back(s);
