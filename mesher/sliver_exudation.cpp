@@ -103,37 +103,39 @@ double Mesher::clearance_from_balls(const Point3& x) const {
 // The cells that pumping v to weighted point wp replaces (its conflict
 // zone: v's star and more), and the smallest dihedral angle of the
 // labelled cells among the new ones; -1 when the move is not allowed (a
-// vertex would be hidden, the zone reaches the hull).
-double Mesher::pumped_quality(int v, const WP& wp, PumpZone& zone) {
+// vertex would be hidden, the zone reaches the hull). A value at or below
+// `floor` is only a bound: the count stops at the first cell that low.
+double Mesher::pumped_quality(int v, const WP& wp, PumpZone& zone, double floor) {
   zone.cells.clear();
   zone.boundary.clear();
   const VH vh = records_[v].vh;
   rt_.find_conflicts(wp, vh->cell(), std::back_inserter(zone.boundary), std::back_inserter(zone.cells));
-  return zone_quality(records_[v].p, vh, zone);
+  return zone_quality(records_[v].p, vh, zone, floor);
 }
 
 // The rest of pumped_quality() for a point at x whose conflict zone is
-// found (`moved`: its vertex when in the triangulation, else null).
-double Mesher::zone_quality(const Point3& x, VH moved, PumpZone& zone) const {
-  std::vector<VH>& kept = zone.kept;
-  kept.clear();
+// found (`moved`: its vertex when in the triangulation, else null); with
+// `old_quality`, the smallest dihedral angle of the labelled cells replaced
+// too.
+double Mesher::zone_quality(const Point3& x, VH moved, PumpZone& zone, double floor, double* old_quality) const {
+  for (CH c : zone.cells)
+    if (rt_.is_infinite(c)) return -1;
+  // A vertex of the zone off its boundary would be hidden.
+  if (zone.mark.size() < records_.size()) zone.mark.resize(records_.size(), 0);
+  const unsigned stamp = ++zone.stamp;
   for (const Facet& f : zone.boundary)
     for (int j = 0; j < 4; ++j)
-      if (j != f.second) kept.push_back(f.first->vertex(j));
-  std::sort(kept.begin(), kept.end());
-  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());
-  zone.old_quality = 180;
-  for (CH c : zone.cells) {
-    if (rt_.is_infinite(c)) return -1;
+      if (j != f.second) zone.mark[f.first->vertex(j)->info().id] = stamp;
+  for (CH c : zone.cells)
     for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) != moved && !std::binary_search(kept.begin(), kept.end(), c->vertex(i))) return -1;
-    if (c->info().id >= 0) zone.old_quality = std::min(zone.old_quality, cell_dihedral(c));
-  }
+      if (c->vertex(i) != moved && zone.mark[c->vertex(i)->info().id] != stamp) return -1;
+  if (old_quality) *old_quality = labelled_quality(zone.cells);
   double quality = 180;
   for (const Facet& f : zone.boundary) {
     if (f.first->info().id < 0) continue;  // the new cell's label: its old neighbour's, a guess
     const auto p = [&](int j) { return records_[f.first->vertex((f.second + j) & 3)->info().id].p; };
     quality = std::min(quality, min_dihedral_deg(x, p(1), p(2), p(3)));
+    if (quality <= floor) break;
   }
   return quality;
 }
@@ -288,11 +290,15 @@ bool Mesher::best_pump(int v, PumpMove& move) {
   struct Candidate {
     double quality, radius;
   };
+  // The zone only grows with the radius: once a vertex would be hidden or
+  // the hull is reached, it stays so. A move must beat move.quality, which
+  // is at least the sliver's angle and so the replaced cells' minimum.
   std::vector<Candidate> candidates;
   for (double radius : pump_radii(v, r0, rmax)) {
     const WP wp(to_cgal(records_[v].p), radius * radius);
-    const double q = pumped_quality(v, wp, zone_);
-    if (q > zone_.old_quality && q > move.quality) candidates.push_back({q, radius});
+    const double q = pumped_quality(v, wp, zone_, move.quality);
+    if (q < 0) break;
+    if (q > move.quality) candidates.push_back({q, radius});
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.quality, a.radius) < std::tie(a.quality, b.radius);
@@ -300,7 +306,7 @@ bool Mesher::best_pump(int v, PumpMove& move) {
   for (size_t i = 0; i < candidates.size() && i < kSurfaceTries; ++i) {
     const Candidate& c = candidates[i];
     const WP wp(to_cgal(records_[v].p), c.radius * c.radius);
-    pumped_quality(v, wp, zone_);
+    pumped_quality(v, wp, zone_, 180);
     if (!pump_keeps_surface(v, wp, zone_)) {
       ++result_.stats.exude_rejected;
       continue;
@@ -335,7 +341,7 @@ void Mesher::exude_slivers() {
     for (int u : item.ids)
       if (pumpable(u) && pumps[u] < kMaxPumps) best_pump(u, move);
     if (move.v < 0) continue;
-    pumped_quality(move.v, WP(to_cgal(records_[move.v].p), move.radius * move.radius), zone_);
+    pumped_quality(move.v, WP(to_cgal(records_[move.v].p), move.radius * move.radius), zone_, 180);
     pump(move.v, move.radius, zone_);
     ++pumps[move.v];
     ++result_.stats.exude_pumps;

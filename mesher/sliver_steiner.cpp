@@ -64,8 +64,9 @@ bool Mesher::steiner_for(const SliverItem& item) {
   const int volume = item.cell->info().id;
   for (const Point3& x : steiner_candidates(item.cell)) {
     if (!steiner_allowed(x, volume, item.cell)) continue;
-    const double quality = zone_quality(x, VH(), zone_);
-    if (!(quality > zone_.old_quality)) {
+    double old_quality = 180;
+    const double quality = zone_quality(x, VH(), zone_, -1, &old_quality);
+    if (!(quality > old_quality)) {
       ++stats.steiner_worse;
       continue;
     }

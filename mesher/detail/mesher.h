@@ -203,8 +203,8 @@ class Mesher {
   struct PumpZone {
     std::vector<CH> cells;        // in conflict with the pumped point: v's star and more
     std::vector<Facet> boundary;  // the zone's boundary facets, seen from inside
-    std::vector<VH> kept;         // the boundary's vertices (sorted handles)
-    double old_quality = 180;     // smallest dihedral angle of its labelled cells
+    std::vector<unsigned> mark;   // per vertex id: == stamp when on the boundary
+    unsigned stamp = 0;
   };
   struct PumpMove {
     int v = -1;
@@ -217,8 +217,8 @@ class Mesher {
   bool pumpable(int v) const;
   double pumping_radius_bound(int v);
   double clearance_from_balls(const Point3& x) const;
-  double pumped_quality(int v, const WP& wp, PumpZone& zone);
-  double zone_quality(const Point3& x, VH moved, PumpZone& zone) const;
+  double pumped_quality(int v, const WP& wp, PumpZone& zone, double floor);
+  double zone_quality(const Point3& x, VH moved, PumpZone& zone, double floor, double* old_quality = nullptr) const;
   void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
   bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
   std::vector<double> pump_radii(int v, double r0, double rmax);
