@@ -40,10 +40,10 @@ using LocalRT = CGAL::Regular_triangulation_3<Traits>;
 
 // The regular triangulation of the vertices of v's star and of the cells
 // around it, without v (built once for all of v's candidates). quality_at(x)
-// is the smallest dihedral angle of x's cells in a copy of it with x added:
-// the move's quality when no farther vertex matters (a guess, cheaper than
-// the move and its undo); -1 when x's cells reach that set's hull (no
-// guess).
+// is the smallest dihedral angle of the cells x would have in it: the cone
+// from x over the boundary of x's conflict zone, the move's quality when no
+// farther vertex matters (a guess, cheaper than the move and its undo); -1
+// when those cells reach that set's hull or x would be hidden (no guess).
 class LocalStar {
  public:
   LocalStar(const RT& rt, VH vh, const std::vector<CH>& star) {
@@ -61,22 +61,31 @@ class LocalStar {
     for (const auto& [id, u] : near) base_.insert(u->point());
   }
 
-  double quality_at(const Point3& x) const {
-    LocalRT local(base_);
-    const LocalRT::Vertex_handle xh = local.insert(WP(to_cgal(x), 0.0));
-    std::vector<LocalRT::Cell_handle> cells;
-    local.incident_cells(xh, std::back_inserter(cells));
+  double quality_at(const Point3& x) {
+    const WP wp(to_cgal(x), 0.0);
+    LocalRT::Locate_type lt;
+    int li, lj;
+    const LocalRT::Cell_handle c = base_.locate(wp, lt, li, lj);
+    if (lt == LocalRT::VERTEX) return -1;
+    boundary_.clear();
+    base_.find_conflicts(wp, c, std::back_inserter(boundary_), CGAL::Emptyset_iterator());
+    if (boundary_.empty()) return -1;  // c is not in conflict: x would be hidden
     double q = 180;
-    for (LocalRT::Cell_handle c : cells) {
-      if (local.is_infinite(c)) return -1;
-      const auto p = [&](int i) { return from_cgal(c->vertex(i)->point().point()); };
-      q = std::min(q, min_dihedral_deg(p(0), p(1), p(2), p(3)));
+    for (const LocalRT::Facet& f : boundary_) {
+      std::array<Point3, 3> p;
+      for (int j = 1; j < 4; ++j) {
+        const auto u = f.first->vertex((f.second + j) & 3);
+        if (base_.is_infinite(u)) return -1;
+        p[j - 1] = from_cgal(u->point().point());
+      }
+      q = std::min(q, min_dihedral_deg(x, p[0], p[1], p[2]));
     }
     return q;
   }
 
  private:
   LocalRT base_;
+  std::vector<LocalRT::Facet> boundary_;
 };
 
 using V3d = std::array<double, 3>;
