@@ -79,7 +79,6 @@ bool Mesher::refine_encroached(const Encroached& enc, CH hint, bool* surface_cha
 
 bool Mesher::mesh3(bool* surface_changed) {
   phase_ = "volume";
-  label_cells();
   // Rounds: the skinny tetrahedra of a round in Z-order; those its
   // insertions make (and those waiting for an encroached facet) go to the
   // next round.

@@ -91,8 +91,10 @@ template <class Lap>
 bool Mesher::volume(Lap& lap) {
   MeshStats& stats = result_.stats;
   bool ok = true;
+  label_cells();
   // Rounds: encroached facets are refined during Mesh3Complex, so the
-  // surface changes and is repaired between rounds until it stays.
+  // surface changes and is repaired between rounds until it stays (and the
+  // cells are labelled again).
   for (int round = 0; ok && round < kVolumeRounds; ++round) {
     bool changed = false;
     ok = mesh3(&changed);

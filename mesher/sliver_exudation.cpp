@@ -323,7 +323,6 @@ void Mesher::exude_slivers() {
   const double deadline =
       std::min(start + params_.budgets.exude_time_share * start, params_.budgets.time_limit_s);
   const double bound = params_.criteria.sliver_bound;
-  label_cells();
   SliverQueue queue(bound);
   const long slivers = fill_sliver_queue(queue);
   if (result_.stats.seconds_exude == 0) result_.stats.exude_slivers = slivers;  // the first pass's

@@ -289,7 +289,6 @@ void Mesher::relocate_slivers() {
   phase_ = "relocate";
   const double start = seconds();
   const double bound = params_.criteria.sliver_bound;
-  label_cells();
   SliverQueue queue(bound);
   const long slivers = fill_sliver_queue(queue);
   if (result_.stats.seconds_relocate == 0) result_.stats.relocate_slivers = slivers;  // the first pass's

@@ -100,7 +100,6 @@ bool Mesher::steiner_for(const SliverItem& item) {
 void Mesher::insert_steiner_points() {
   phase_ = "steiner";
   const double start = seconds();
-  label_cells();
   SliverQueue queue(params_.criteria.sliver_bound);
   const long slivers = fill_sliver_queue(queue);
   result_.stats.steiner_slivers += slivers;

@@ -134,6 +134,10 @@ class Mesher {
   bool insert_seed(const Point3& x, int patch, CH hint);
 
   // --- Mesh3Complex (mesh3.cpp)
+  // Every cell's volume label from scratch. volume() labels before
+  // Mesh3Complex and after each surface repair; from then on each change
+  // labels the cells it makes (label_star()), so the sliver phases start
+  // from labelled cells.
   void label_cells();
   bool mesh3(bool* surface_changed);
   // The restricted facet an orthocenter encroaches: the largest hit offered
