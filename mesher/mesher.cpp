@@ -174,6 +174,9 @@ MeshResult Mesher::run() {
     ok = budget_message_.empty();
     if (ok && params_.exude && stats.steiner_points > points) exude_slivers();
   }
+  // The labels from scratch once more: each change above labelled only the
+  // cells it made (label_star()).
+  if (slivers) label_cells();
   lap();
   phase_ = "output";
   if (!params_.surface_only && !ok) label_cells();

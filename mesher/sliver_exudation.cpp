@@ -346,7 +346,6 @@ void Mesher::exude_slivers() {
     ++result_.stats.exude_pumps;
     for (CH s : star_) consider_sliver(queue, s);
   }
-  label_cells();  // as label_star() left them, unless a label was wrong
   long below = 0;
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c)
     below += c->info().id >= 0 && cell_dihedral(c) < bound;
