@@ -6,47 +6,32 @@
 #include <cmath>
 #include <cstdint>
 #include <set>
-#include <unordered_map>
 
 #include "mesher/detail/mesher.h"
 #include "mesher/z_order.h"
 
 namespace delpsc::mesher {
 
-// The components of finite cells joined across unrestricted facets, each
-// labelled with the volume of its first cell's orthocenter (labels change
-// only across restricted facets). Union-find over the cells' container
-// order rather than a flood: the cells are read in memory order, and the
-// smallest index is each component's root, so its first cell.
 void Mesher::label_cells() {
-  int n = 0;
-  for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) c->info().id = n++;  // its index
-  std::vector<int> parent(n);
-  for (int i = 0; i < n; ++i) parent[i] = i;
-  const auto root = [&parent](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) c->info().id = -2;
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
-    const int a = c->info().id;
-    for (int i = 0; i < 4; ++i) {
-      const CH b = c->neighbor(i);
-      if (b->info().id < a || rt_.is_infinite(b)) continue;  // each facet once
-      if (((c->info().maybe_restricted >> i) & 1) && restricted_.count(key_of(Facet(c, i)))) continue;
-      const int ra = root(a), rb = root(b->info().id);
-      if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+    if (c->info().id != -2) continue;
+    // The volume of this component, located from one orthocenter; labels
+    // change only across restricted facets.
+    const int label = domain_.volume_of(ortho(c));
+    std::vector<CH> stack{c};
+    c->info().id = label;
+    while (!stack.empty()) {
+      CH a = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 4; ++i) {
+        CH b = a->neighbor(i);
+        if (rt_.is_infinite(b) || b->info().id != -2) continue;
+        if (((a->info().maybe_restricted >> i) & 1) && restricted_.count(key_of(Facet(a, i)))) continue;
+        b->info().id = label;
+        stack.push_back(b);
+      }
     }
-  }
-  std::unordered_map<int, int> label_of_root;
-  for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) {
-    if (rt_.is_infinite(c)) {
-      c->info().id = -2;
-      continue;
-    }
-    const int r = root(c->info().id);
-    auto [it, first] = label_of_root.try_emplace(r, 0);
-    if (first) it->second = domain_.volume_of(ortho(c));  // c is the root: the first in order
-    c->info().id = it->second;
   }
 }
 
