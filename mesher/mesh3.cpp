@@ -13,6 +13,7 @@
 namespace delpsc::mesher {
 
 void Mesher::label_cells() {
+  labels_kept_ = true;
   for (auto c = rt_.all_cells_begin(); c != rt_.all_cells_end(); ++c) c->info().id = -2;
   for (auto c = rt_.finite_cells_begin(); c != rt_.finite_cells_end(); ++c) {
     if (c->info().id != -2) continue;

@@ -91,10 +91,9 @@ template <class Lap>
 bool Mesher::volume(Lap& lap) {
   MeshStats& stats = result_.stats;
   bool ok = true;
-  label_cells();
+  if (!labels_kept_) label_cells();
   // Rounds: encroached facets are refined during Mesh3Complex, so the
-  // surface changes and is repaired between rounds until it stays (and the
-  // cells are labelled again).
+  // surface changes and is repaired between rounds until it stays.
   for (int round = 0; ok && round < kVolumeRounds; ++round) {
     bool changed = false;
     ok = mesh3(&changed);
@@ -102,7 +101,7 @@ bool Mesher::volume(Lap& lap) {
     if (!ok || !changed) break;
     ok = mesh2();
     stats.seconds_surface += lap();
-    if (ok) label_cells();
+    if (ok && !labels_kept_) label_cells();
   }
   return ok;
 }

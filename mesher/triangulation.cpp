@@ -161,6 +161,7 @@ VH Mesher::insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool*
 }
 
 void Mesher::rebuild(const std::vector<VertexRecord>& keep) {
+  labels_kept_ = false;
   rt_.clear();
   records_.clear();
   restricted_.clear();

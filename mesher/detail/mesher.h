@@ -134,10 +134,10 @@ class Mesher {
   bool insert_seed(const Point3& x, int patch, CH hint);
 
   // --- Mesh3Complex (mesh3.cpp)
-  // Every cell's volume label from scratch. volume() labels before
-  // Mesh3Complex and after each surface repair; from then on each change
-  // labels the cells it makes (label_star()), so the sliver phases start
-  // from labelled cells.
+  // Every cell's volume label from scratch: before the first Mesh3Complex
+  // (and after a rebuild), then once more after the sliver phases. In
+  // between each insertion, pump and move labels the cells it makes
+  // (label_star(), or Mesh3Complex its own label).
   void label_cells();
   bool mesh3(bool* surface_changed);
   // The restricted facet an orthocenter encroaches: the largest hit offered
@@ -307,6 +307,9 @@ class Mesher {
   OldFacets old_;
   std::vector<CH> star_;
   PumpZone zone_;  // scratch of the exudation
+  // label_cells() ran since the last rebuild(): every insertion labels the
+  // cells it makes from then on.
+  bool labels_kept_ = false;
   mutable std::vector<std::pair<P3, int>> points_;  // scratch of restrict_facet()
   std::vector<int> starved_;  // points of D1 with no triangle of a patch they lie on
   std::priority_queue<int, std::vector<int>, std::greater<int>> dirty_;  // lowest id first
