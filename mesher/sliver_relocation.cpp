@@ -18,6 +18,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "mesher/detail/mesher.h"
 #include "mesher/tet_quality.h"
@@ -39,14 +40,20 @@ constexpr double kApexSteps[] = {0.15, 0.3, 0.5};
 using LocalRT = CGAL::Regular_triangulation_3<Traits>;
 
 // The regular triangulation of the vertices of v's star and of the cells
-// around it, without v (built once for all of v's candidates). quality_at(x)
-// is the smallest dihedral angle of the cells x would have in it: the cone
-// from x over the boundary of x's conflict zone, the move's quality when no
-// farther vertex matters (a guess, cheaper than the move and its undo); -1
-// when those cells reach that set's hull or x would be hidden (no guess).
+// around it, without v (built once for all of v's candidates): moving v to
+// x there makes the cone from x over the boundary of x's conflict zone, and
+// the cells of v's hole (those in conflict with v) that x's zone leaves.
+// guess(x) is the smallest dihedral angle of those cells and of the cells
+// they replace (v's star and the rest of x's zone): the move's worth when no
+// farther vertex matters, cheaper than the move and its undo; nullopt when
+// x's cells reach that set's hull or x would be hidden.
 class LocalStar {
  public:
-  LocalStar(const RT& rt, VH vh, const std::vector<CH>& star) {
+  struct Guess {
+    double made, replaced;
+  };
+
+  LocalStar(const RT& rt, VH vh, const std::vector<CH>& star, double star_quality) : star_quality_(star_quality) {
     std::vector<std::pair<int, VH>> near;
     for (CH c : star)
       for (int i = 0; i < 4; ++i) {
@@ -59,32 +66,63 @@ class LocalStar {
     std::sort(near.begin(), near.end());  // by id: a fixed insertion order
     near.erase(std::unique(near.begin(), near.end()), near.end());
     for (const auto& [id, u] : near) base_.insert(u->point());
+    const std::vector<LocalRT::Cell_handle> hole = conflicts(vh->point(), nullptr);
+    for (LocalRT::Cell_handle c : hole) hole_.emplace_back(c, base_.is_infinite(c) ? -1.0 : dihedral(c));
+    std::sort(hole_.begin(), hole_.end());
   }
 
-  double quality_at(const Point3& x) {
+  std::optional<Guess> guess(const Point3& x) {
     const WP wp(to_cgal(x), 0.0);
-    LocalRT::Locate_type lt;
-    int li, lj;
-    const LocalRT::Cell_handle c = base_.locate(wp, lt, li, lj);
-    if (lt == LocalRT::VERTEX) return -1;
     boundary_.clear();
-    base_.find_conflicts(wp, c, std::back_inserter(boundary_), CGAL::Emptyset_iterator());
-    if (boundary_.empty()) return -1;  // c is not in conflict: x would be hidden
-    double q = 180;
+    std::vector<LocalRT::Cell_handle> zone = conflicts(wp, &boundary_);
+    if (zone.empty()) return std::nullopt;  // x would be hidden, or on a vertex
+    Guess g{180, star_quality_};
     for (const LocalRT::Facet& f : boundary_) {
       std::array<Point3, 3> p;
       for (int j = 1; j < 4; ++j) {
         const auto u = f.first->vertex((f.second + j) & 3);
-        if (base_.is_infinite(u)) return -1;
+        if (base_.is_infinite(u)) return std::nullopt;
         p[j - 1] = from_cgal(u->point().point());
       }
-      q = std::min(q, min_dihedral_deg(x, p[0], p[1], p[2]));
+      g.made = std::min(g.made, min_dihedral_deg(x, p[0], p[1], p[2]));
     }
-    return q;
+    std::sort(zone.begin(), zone.end());
+    for (const auto& [c, q] : hole_)
+      if (!std::binary_search(zone.begin(), zone.end(), c)) {
+        if (q < 0) return std::nullopt;
+        g.made = std::min(g.made, q);
+      }
+    for (LocalRT::Cell_handle c : zone) {
+      if (base_.is_infinite(c)) return std::nullopt;
+      const auto in_hole = std::lower_bound(hole_.begin(), hole_.end(), std::make_pair(c, -2.0));
+      if (in_hole == hole_.end() || in_hole->first != c) g.replaced = std::min(g.replaced, dihedral(c));
+    }
+    return g;
   }
 
  private:
+  // The cells of base_ in conflict with wp (empty when it would be hidden
+  // or falls on a vertex), and their boundary facets into `boundary`.
+  std::vector<LocalRT::Cell_handle> conflicts(const WP& wp, std::vector<LocalRT::Facet>* boundary) const {
+    std::vector<LocalRT::Cell_handle> cells;
+    LocalRT::Locate_type lt;
+    int li, lj;
+    const LocalRT::Cell_handle c = base_.locate(wp, lt, li, lj);
+    if (lt == LocalRT::VERTEX) return cells;
+    if (boundary)
+      base_.find_conflicts(wp, c, std::back_inserter(*boundary), std::back_inserter(cells));
+    else
+      base_.find_conflicts(wp, c, CGAL::Emptyset_iterator(), std::back_inserter(cells));
+    return cells;
+  }
+  double dihedral(LocalRT::Cell_handle c) const {
+    const auto p = [&](int i) { return from_cgal(c->vertex(i)->point().point()); };
+    return min_dihedral_deg(p(0), p(1), p(2), p(3));
+  }
+
+  const double star_quality_;
   LocalRT base_;
+  std::vector<std::pair<LocalRT::Cell_handle, double>> hole_;  // sorted; -1: infinite
   std::vector<LocalRT::Facet> boundary_;
 };
 
@@ -247,9 +285,9 @@ bool Mesher::relocate_sliver(const SliverItem& item, std::vector<MoveBudget>& bu
     const bool inside = std::all_of(star_.begin(), star_.end(), [](CH s) { return s->info().id >= 0; });
     if (!stays && inside) {
       auto& local = locals[c.v];
-      if (!local) local = std::make_unique<LocalStar>(rt_, records_[c.v].vh, star_);
-      const double guess = local->quality_at(c.x);
-      if (guess >= 0 && !(guess > labelled_quality(star_))) {
+      if (!local) local = std::make_unique<LocalStar>(rt_, records_[c.v].vh, star_, labelled_quality(star_));
+      const std::optional<LocalStar::Guess> guess = local->guess(c.x);
+      if (guess && !(guess->made > guess->replaced)) {
         ++stats.relocate_guessed_worse;
         continue;
       }
