@@ -28,7 +28,7 @@ double angle_between(const Point3& m, const Point3& n, bool oriented) {
 
 }  // namespace
 
-double patch_normal_variation(const Psc& psc, int patch, const Point3& c, double R) {
+double patch_normal_variation(const Psc& psc, int patch, const Point3& c, double R, const PatchBoxes* boxes) {
   const Patch& p = psc.patches[patch];
   const auto& V = psc.vertices;
   const bool oriented = p.volumes[0] >= 0 || p.volumes[1] >= 0;
@@ -43,7 +43,15 @@ double patch_normal_variation(const Psc& psc, int patch, const Point3& c, double
   std::vector<int> at_c;  // the vertices of the triangles at c
   double nearest = std::numeric_limits<double>::infinity();
   const std::array<int, 3>* nearest_tri = nullptr;
-  for (const auto& t : p.triangles) {
+  std::vector<int> near;
+  if (boxes) {
+    boxes->near(patch, c, R, near);
+  } else {
+    near.resize(p.triangles.size());
+    for (size_t t = 0; t < near.size(); ++t) near[t] = static_cast<int>(t);
+  }
+  for (int i : near) {
+    const auto& t = p.triangles[i];
     const double d = point_triangle_distance(c, V[t[0]], V[t[1]], V[t[2]]);
     if (!(d < R)) continue;
     if (d <= tolerance) at_c.insert(at_c.end(), t.begin(), t.end());

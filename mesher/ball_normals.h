@@ -15,6 +15,7 @@
 // star then varies by 0, and shrinking B always ends at it.
 #pragma once
 
+#include "mesher/patch_boxes.h"
 #include "psc/psc.h"
 
 namespace delpsc::mesher {
@@ -27,6 +28,8 @@ namespace delpsc::mesher {
 // unoriented (a fold of the surface reads as its supplement). 0 when the
 // ball misses the patch; degenerate triangles have no normal and are left
 // out.
-double patch_normal_variation(const Psc& psc, int patch, const Point3& c, double R);
+// With `boxes`, only the triangles whose box comes near the ball are measured.
+double patch_normal_variation(const Psc& psc, int patch, const Point3& c, double R,
+                              const PatchBoxes* boxes = nullptr);
 
 }  // namespace delpsc::mesher

@@ -59,8 +59,10 @@ bool BallTopology::patch_is_disk(int patch, const Point3& c, double R) const {
   const auto& tris = psc_.patches[patch].triangles;
   const auto& V = psc_.vertices;
   std::vector<int> in;  // triangles the open ball meets
-  for (size_t t = 0; t < tris.size(); ++t)
-    if (point_triangle_distance(c, V[tris[t][0]], V[tris[t][1]], V[tris[t][2]]) < R) in.push_back(static_cast<int>(t));
+  std::vector<int> near;
+  boxes_.near(patch, c, R, near);
+  for (int t : near)
+    if (point_triangle_distance(c, V[tris[t][0]], V[tris[t][1]], V[tris[t][2]]) < R) in.push_back(t);
   if (in.empty()) return true;
   // The edges and vertices the ball meets, once per triangle (index into
   // `in`) around them. Every triangle around such a cell meets the ball too,

@@ -10,13 +10,14 @@
 
 #include <vector>
 
+#include "mesher/patch_boxes.h"
 #include "psc/psc.h"
 
 namespace delpsc::mesher {
 
 class BallTopology {
  public:
-  explicit BallTopology(const Psc& psc) : psc_(psc) {}
+  explicit BallTopology(const Psc& psc) : psc_(psc), boxes_(psc) {}
 
   // The patch's interior points inside the open ball B(c, R) (its boundary,
   // the edges of one triangle, left out) form an open disk: connected, Euler
@@ -29,8 +30,11 @@ class BallTopology {
   // two pieces). True when the ball misses the curve.
   bool curve_is_arc(int curve, const Point3& c, double R) const;
 
+  const PatchBoxes& boxes() const { return boxes_; }
+
  private:
   const Psc& psc_;
+  PatchBoxes boxes_;
 };
 
 // Distances from a point to a closed segment and a closed triangle.

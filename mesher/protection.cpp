@@ -373,7 +373,8 @@ std::string Protection::normal_violation(const Ball& b) {
   if (auto it = normals_seen_.find(key); it != normals_seen_.end()) return it->second;
   std::string why;
   for (int p : patches_at(b)) {
-    const double angle = patch_normal_variation(psc_, p, b.center, 2 * b.radius);
+    const double angle =
+        patch_normal_variation(psc_, p, b.center, 2 * b.radius, opt_.topology ? &opt_.topology->boxes() : nullptr);
     if (angle <= opt_.normal_bound) continue;
     char degrees[96];
     std::snprintf(degrees, sizeof degrees, " with normals %.3g degrees apart, above the bound of %.3g (property 3(a))",

@@ -4,11 +4,13 @@
 // do not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "generators/generators.h"
 #include "holes_case.h"
 #include "mesher/ball_normals.h"
+#include "mesher/ball_topology.h"
 #include "mesher_test_helpers.h"
 #include "psc/errors.h"
 #include "psc/incidence.h"
@@ -67,6 +69,34 @@ TEST(BallNormals, OrientedOnlyWhenThePatchBoundsAVolume) {
   EXPECT_EQ(patch_normal_variation(psc, 0, c, 10), 0) << "no volume: the orientation is not part of the patch";
   psc.patches[0].volumes = {0, -1};
   EXPECT_NEAR(patch_normal_variation(psc, 0, c, 10), M_PI, 1e-12);
+}
+
+// The box prefilter (patch_boxes.h) keeps every triangle within R, drops
+// far ones, and leaves the variation as it was without it.
+TEST(BallNormals, TheBoxPrefilterKeepsEveryTriangleInTheBall) {
+  const Psc psc = generate_psc("part", 3);
+  const PatchBoxes boxes(psc);
+  const auto& V = psc.vertices;
+  std::vector<int> near;
+  long kept = 0, total = 0;
+  for (size_t p = 0; p < psc.patches.size(); ++p)
+    for (size_t k = 0; k < psc.patches[p].triangles.size(); k += 7) {
+      const auto& t0 = psc.patches[p].triangles[k];
+      const Point3 c = V[t0[0]];
+      for (const double R : {1e-3, 0.05, 0.3}) {
+        boxes.near(static_cast<int>(p), c, R, near);
+        for (size_t t = 0; t < psc.patches[p].triangles.size(); ++t) {
+          const auto& tri = psc.patches[p].triangles[t];
+          if (point_triangle_distance(c, V[tri[0]], V[tri[1]], V[tri[2]]) < R)
+            EXPECT_TRUE(std::binary_search(near.begin(), near.end(), static_cast<int>(t))) << p << " " << t;
+        }
+        EXPECT_EQ(patch_normal_variation(psc, static_cast<int>(p), c, R, &boxes),
+                  patch_normal_variation(psc, static_cast<int>(p), c, R));
+        kept += static_cast<long>(near.size());
+        total += static_cast<long>(psc.patches[p].triangles.size());
+      }
+    }
+  EXPECT_LT(kept, total / 2) << "most triangles lie far from a small ball";
 }
 
 // A hole's wall turns 22.5 degrees a side: a rim ball reaching round the
