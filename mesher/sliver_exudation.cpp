@@ -280,6 +280,87 @@ std::vector<double> Mesher::pump_radii(int v, double r0, double rmax) {
   return radii;
 }
 
+// pumped_quality() for each of the ascending radii, the conflict zone grown
+// from one radius to the next rather than found again: a larger weight is in
+// conflict with every cell a smaller one was, so only the cells beyond the
+// zone's boundary are tested (CGAL's in_conflict_3 test, so the same zones),
+// and a boundary facet's new cell (v's point is fixed) is measured once.
+// Stops after the first -1 (a vertex hidden or the hull reached: so for
+// every larger radius too).
+std::vector<double> Mesher::pump_qualities(int v, const std::vector<double>& radii) {
+  struct Face {
+    Facet f;          // a zone cell and the index of its neighbour outside
+    double quality;   // of the new cell on it; 180 when the zone cell is unlabelled
+  };
+  const VH vh = records_[v].vh;
+  const Point3& x = records_[v].p;
+  std::vector<CH> zone;
+  std::vector<Face> boundary, next;
+  std::vector<CH> stack, tested;
+  std::vector<double> out;
+  bool hull = false;
+  auto face = [&](CH c, int i) {
+    double q = 180;
+    if (c->info().id >= 0) {
+      const auto p = [&](int j) { return records_[c->vertex((i + j) & 3)->info().id].p; };
+      q = min_dihedral_deg(x, p(1), p(2), p(3));
+    }
+    return Face{Facet(c, i), q};
+  };
+  for (double radius : radii) {
+    const WP wp(to_cgal(x), radius * radius);
+    const size_t before = zone.size();
+    stack.clear();
+    if (zone.empty()) stack.push_back(vh->cell());
+    for (const Face& b : boundary) stack.push_back(b.f.first->neighbor(b.f.second));
+    while (!stack.empty()) {
+      const CH c = stack.back();
+      stack.pop_back();
+      if (!c->tds_data().is_clear()) continue;
+      if (rt_.side_of_power_sphere(c, wp, true) != CGAL::ON_BOUNDED_SIDE) {
+        c->tds_data().mark_on_boundary();
+        tested.push_back(c);
+        continue;
+      }
+      c->tds_data().mark_in_conflict();
+      zone.push_back(c);
+      hull = hull || rt_.is_infinite(c);
+      for (int i = 0; i < 4; ++i) stack.push_back(c->neighbor(i));
+    }
+    for (CH c : tested) c->tds_data().clear();
+    tested.clear();
+    if (hull || zone.empty()) {
+      out.push_back(-1);
+      break;
+    }
+    next.clear();
+    for (const Face& b : boundary)
+      if (!b.f.first->neighbor(b.f.second)->tds_data().is_in_conflict()) next.push_back(b);
+    for (size_t k = before; k < zone.size(); ++k)
+      for (int i = 0; i < 4; ++i)
+        if (!zone[k]->neighbor(i)->tds_data().is_in_conflict()) next.push_back(face(zone[k], i));
+    boundary.swap(next);
+    // A vertex of the zone off its boundary would be hidden.
+    if (zone_.mark.size() < records_.size()) zone_.mark.resize(records_.size(), 0);
+    const unsigned stamp = ++zone_.stamp;
+    for (const Face& b : boundary)
+      for (int j = 0; j < 4; ++j)
+        if (j != b.f.second) zone_.mark[b.f.first->vertex(j)->info().id] = stamp;
+    bool hidden = false;
+    for (CH c : zone)
+      for (int i = 0; i < 4 && !hidden; ++i) hidden = c->vertex(i) != vh && zone_.mark[c->vertex(i)->info().id] != stamp;
+    if (hidden) {
+      out.push_back(-1);
+      break;
+    }
+    double quality = 180;
+    for (const Face& b : boundary) quality = std::min(quality, b.quality);
+    out.push_back(quality);
+  }
+  for (CH c : zone) c->tds_data().clear();
+  return out;
+}
+
 // The best allowed move of v: the radius whose new cells have the largest
 // smallest dihedral angle, above the cells it replaces and above `move`'s.
 // False when none.
@@ -294,12 +375,10 @@ bool Mesher::best_pump(int v, PumpMove& move) {
   // the hull is reached, it stays so. A move must beat move.quality, which
   // is at least the sliver's angle and so the replaced cells' minimum.
   std::vector<Candidate> candidates;
-  for (double radius : pump_radii(v, r0, rmax)) {
-    const WP wp(to_cgal(records_[v].p), radius * radius);
-    const double q = pumped_quality(v, wp, zone_, move.quality);
-    if (q < 0) break;
-    if (q > move.quality) candidates.push_back({q, radius});
-  }
+  const std::vector<double> radii = pump_radii(v, r0, rmax);
+  const std::vector<double> qualities = pump_qualities(v, radii);
+  for (size_t i = 0; i < qualities.size(); ++i)
+    if (qualities[i] > move.quality) candidates.push_back({qualities[i], radii[i]});
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
     return std::tie(b.quality, a.radius) < std::tie(a.quality, b.radius);
   });

@@ -226,6 +226,7 @@ class Mesher {
   void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
   bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
   std::vector<double> pump_radii(int v, double r0, double rmax);
+  std::vector<double> pump_qualities(int v, const std::vector<double>& radii);
   bool best_pump(int v, PumpMove& move);
   void pump(int v, double radius, const PumpZone& zone);
   void label_star();  // star_
