@@ -100,43 +100,48 @@ double Mesher::clearance_from_balls(const Point3& x) const {
   return clearance;
 }
 
-// The cells that pumping v to weighted point wp replaces (its conflict
-// zone: v's star and more), and the smallest dihedral angle of the
-// labelled cells among the new ones; -1 when the move is not allowed (a
-// vertex would be hidden, the zone reaches the hull). A value at or below
-// `floor` is only a bound: the count stops at the first cell that low.
-double Mesher::pumped_quality(int v, const WP& wp, PumpZone& zone, double floor) {
+// The cells that pumping v to weighted point wp replaces: its conflict
+// zone, v's star and more.
+void Mesher::find_pump_zone(int v, const WP& wp, PumpZone& zone) {
   zone.cells.clear();
   zone.boundary.clear();
-  const VH vh = records_[v].vh;
-  rt_.find_conflicts(wp, vh->cell(), std::back_inserter(zone.boundary), std::back_inserter(zone.cells));
-  return zone_quality(records_[v].p, vh, zone, floor);
+  rt_.find_conflicts(wp, records_[v].vh->cell(), std::back_inserter(zone.boundary), std::back_inserter(zone.cells));
 }
 
-// The rest of pumped_quality() for a point at x whose conflict zone is
-// found (`moved`: its vertex when in the triangulation, else null); with
-// `old_quality`, the smallest dihedral angle of the labelled cells replaced
-// too.
-double Mesher::zone_quality(const Point3& x, VH moved, PumpZone& zone, double floor, double* old_quality) const {
+// Whether a vertex of the zone's (finite) cells other than `moved` is on
+// none of its boundary facets: the zone's new cells would hide it.
+bool Mesher::hides_vertex(const std::vector<CH>& cells, const std::vector<Facet>& boundary, VH moved,
+                          PumpZone& scratch) const {
+  if (scratch.mark.size() < records_.size()) scratch.mark.resize(records_.size(), 0);
+  const unsigned stamp = ++scratch.stamp;
+  for (const Facet& f : boundary)
+    for (int j = 0; j < 4; ++j)
+      if (j != f.second) scratch.mark[f.first->vertex(j)->info().id] = stamp;
+  for (CH c : cells)
+    for (int i = 0; i < 4; ++i)
+      if (c->vertex(i) != moved && scratch.mark[c->vertex(i)->info().id] != stamp) return true;
+  return false;
+}
+
+// The smallest dihedral angle of the new cell joining x to boundary facet
+// f; 180 when f's zone cell is unlabelled (the new cell's label would be a
+// guess).
+double Mesher::cone_quality(const Point3& x, const Facet& f) const {
+  if (f.first->info().id < 0) return 180;
+  const auto p = [&](int j) { return records_[f.first->vertex((f.second + j) & 3)->info().id].p; };
+  return min_dihedral_deg(x, p(1), p(2), p(3));
+}
+
+// For a new point at x whose conflict zone is found: the smallest dihedral
+// angle of the labelled new cells, and in old_quality that of the labelled
+// cells replaced; -1 when the zone reaches the hull or would hide a vertex.
+double Mesher::zone_quality(const Point3& x, PumpZone& zone, double* old_quality) const {
   for (CH c : zone.cells)
     if (rt_.is_infinite(c)) return -1;
-  // A vertex of the zone off its boundary would be hidden.
-  if (zone.mark.size() < records_.size()) zone.mark.resize(records_.size(), 0);
-  const unsigned stamp = ++zone.stamp;
-  for (const Facet& f : zone.boundary)
-    for (int j = 0; j < 4; ++j)
-      if (j != f.second) zone.mark[f.first->vertex(j)->info().id] = stamp;
-  for (CH c : zone.cells)
-    for (int i = 0; i < 4; ++i)
-      if (c->vertex(i) != moved && zone.mark[c->vertex(i)->info().id] != stamp) return -1;
-  if (old_quality) *old_quality = labelled_quality(zone.cells);
+  if (hides_vertex(zone.cells, zone.boundary, VH(), zone)) return -1;
+  *old_quality = labelled_quality(zone.cells);
   double quality = 180;
-  for (const Facet& f : zone.boundary) {
-    if (f.first->info().id < 0) continue;  // the new cell's label: its old neighbour's, a guess
-    const auto p = [&](int j) { return records_[f.first->vertex((f.second + j) & 3)->info().id].p; };
-    quality = std::min(quality, min_dihedral_deg(x, p(1), p(2), p(3)));
-    if (quality <= floor) break;
-  }
+  for (const Facet& f : zone.boundary) quality = std::min(quality, cone_quality(x, f));
   return quality;
 }
 
@@ -280,7 +285,9 @@ std::vector<double> Mesher::pump_radii(int v, double r0, double rmax) {
   return radii;
 }
 
-// pumped_quality() for each of the ascending radii, the conflict zone grown
+// For each of the ascending radii, the smallest dihedral angle of the
+// labelled cells pumping v makes (-1 when a vertex would be hidden or the
+// zone reaches the hull), its conflict zone grown
 // from one radius to the next rather than found again: a larger weight is in
 // conflict with every cell a smaller one was, so only the cells beyond the
 // zone's boundary are tested (CGAL's in_conflict_3 test, so the same zones),
@@ -288,31 +295,22 @@ std::vector<double> Mesher::pump_radii(int v, double r0, double rmax) {
 // Stops after the first -1 (a vertex hidden or the hull reached: so for
 // every larger radius too).
 std::vector<double> Mesher::pump_qualities(int v, const std::vector<double>& radii) {
-  struct Face {
-    Facet f;          // a zone cell and the index of its neighbour outside
-    double quality;   // of the new cell on it; 180 when the zone cell is unlabelled
-  };
   const VH vh = records_[v].vh;
   const Point3& x = records_[v].p;
   std::vector<CH> zone;
-  std::vector<Face> boundary, next;
+  // The zone's boundary facets (a zone cell and the index of its neighbour
+  // outside), each with cone_quality().
+  std::vector<Facet> boundary, next;
+  std::vector<double> quality_of, next_quality;
   std::vector<CH> stack, tested;
   std::vector<double> out;
   bool hull = false;
-  auto face = [&](CH c, int i) {
-    double q = 180;
-    if (c->info().id >= 0) {
-      const auto p = [&](int j) { return records_[c->vertex((i + j) & 3)->info().id].p; };
-      q = min_dihedral_deg(x, p(1), p(2), p(3));
-    }
-    return Face{Facet(c, i), q};
-  };
   for (double radius : radii) {
     const WP wp(to_cgal(x), radius * radius);
     const size_t before = zone.size();
     stack.clear();
     if (zone.empty()) stack.push_back(vh->cell());
-    for (const Face& b : boundary) stack.push_back(b.f.first->neighbor(b.f.second));
+    for (const Facet& f : boundary) stack.push_back(f.first->neighbor(f.second));
     while (!stack.empty()) {
       const CH c = stack.back();
       stack.pop_back();
@@ -334,28 +332,25 @@ std::vector<double> Mesher::pump_qualities(int v, const std::vector<double>& rad
       break;
     }
     next.clear();
-    for (const Face& b : boundary)
-      if (!b.f.first->neighbor(b.f.second)->tds_data().is_in_conflict()) next.push_back(b);
+    next_quality.clear();
+    for (size_t k = 0; k < boundary.size(); ++k)
+      if (!boundary[k].first->neighbor(boundary[k].second)->tds_data().is_in_conflict()) {
+        next.push_back(boundary[k]);
+        next_quality.push_back(quality_of[k]);
+      }
     for (size_t k = before; k < zone.size(); ++k)
       for (int i = 0; i < 4; ++i)
-        if (!zone[k]->neighbor(i)->tds_data().is_in_conflict()) next.push_back(face(zone[k], i));
+        if (!zone[k]->neighbor(i)->tds_data().is_in_conflict()) {
+          next.emplace_back(zone[k], i);
+          next_quality.push_back(cone_quality(x, next.back()));
+        }
     boundary.swap(next);
-    // A vertex of the zone off its boundary would be hidden.
-    if (zone_.mark.size() < records_.size()) zone_.mark.resize(records_.size(), 0);
-    const unsigned stamp = ++zone_.stamp;
-    for (const Face& b : boundary)
-      for (int j = 0; j < 4; ++j)
-        if (j != b.f.second) zone_.mark[b.f.first->vertex(j)->info().id] = stamp;
-    bool hidden = false;
-    for (CH c : zone)
-      for (int i = 0; i < 4 && !hidden; ++i) hidden = c->vertex(i) != vh && zone_.mark[c->vertex(i)->info().id] != stamp;
-    if (hidden) {
+    quality_of.swap(next_quality);
+    if (hides_vertex(zone, boundary, vh, zone_)) {
       out.push_back(-1);
       break;
     }
-    double quality = 180;
-    for (const Face& b : boundary) quality = std::min(quality, b.quality);
-    out.push_back(quality);
+    out.push_back(*std::min_element(quality_of.begin(), quality_of.end()));
   }
   for (CH c : zone) c->tds_data().clear();
   return out;
@@ -385,7 +380,7 @@ bool Mesher::best_pump(int v, PumpMove& move) {
   for (size_t i = 0; i < candidates.size() && i < kSurfaceTries; ++i) {
     const Candidate& c = candidates[i];
     const WP wp(to_cgal(records_[v].p), c.radius * c.radius);
-    pumped_quality(v, wp, zone_, 180);
+    find_pump_zone(v, wp, zone_);
     if (!pump_keeps_surface(v, wp, zone_)) {
       ++result_.stats.exude_rejected;
       continue;
@@ -419,7 +414,7 @@ void Mesher::exude_slivers() {
     for (int u : item.ids)
       if (pumpable(u) && pumps[u] < kMaxPumps) best_pump(u, move);
     if (move.v < 0) continue;
-    pumped_quality(move.v, WP(to_cgal(records_[move.v].p), move.radius * move.radius), zone_, 180);
+    find_pump_zone(move.v, WP(to_cgal(records_[move.v].p), move.radius * move.radius), zone_);
     pump(move.v, move.radius, zone_);
     ++pumps[move.v];
     ++result_.stats.exude_pumps;

@@ -221,8 +221,11 @@ class Mesher {
   bool pumpable(int v) const;
   double pumping_radius_bound(int v);
   double clearance_from_balls(const Point3& x) const;
-  double pumped_quality(int v, const WP& wp, PumpZone& zone, double floor);
-  double zone_quality(const Point3& x, VH moved, PumpZone& zone, double floor, double* old_quality = nullptr) const;
+  void find_pump_zone(int v, const WP& wp, PumpZone& zone);
+  bool hides_vertex(const std::vector<CH>& cells, const std::vector<Facet>& boundary, VH moved,
+                    PumpZone& scratch) const;
+  double cone_quality(const Point3& x, const Facet& f) const;
+  double zone_quality(const Point3& x, PumpZone& zone, double* old_quality) const;
   void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
   bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
   std::vector<double> pump_radii(int v, double r0, double rmax);
