@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <CGAL/Bbox_3.h>
@@ -144,12 +145,30 @@ class TriangleGrid {
     return true;
   }
 
-  // Whether segment s meets cell (x, y, z), widened as in build().
+  // Whether segment s may meet cell (x, y, z), widened as in build(): a
+  // slab test in doubles on the cell widened by a further millionth of a
+  // side, far above its rounding. A cell it drops the segment misses by
+  // more than that, so it passes no point of the unwidened cells it meets,
+  // and every triangle it meets is listed in one of those: the candidates
+  // keep every triangle the segment meets.
   bool meets_cell(const K::Segment_3& s, long x, long y, long z) const {
-    const double m = 0.01 * h_;
-    const CGAL::Bbox_3 cb(o_[0] + x * h_ - m, o_[1] + y * h_ - m, o_[2] + z * h_ - m, o_[0] + (x + 1) * h_ + m,
-                          o_[1] + (y + 1) * h_ + m, o_[2] + (z + 1) * h_ + m);
-    return CGAL::do_intersect(s, cb);
+    const double m = 0.01 * h_ + 1e-6 * h_;
+    const long at[3] = {x, y, z};
+    double t0 = 0, t1 = 1;
+    for (int d = 0; d < 3; ++d) {
+      const double lo = o_[d] + at[d] * h_ - m, hi = o_[d] + (at[d] + 1) * h_ + m;
+      const double p = s.source()[d], q = s.target()[d];
+      if (p == q) {
+        if (p < lo || p > hi) return false;
+        continue;
+      }
+      double ta = (lo - p) / (q - p), tb = (hi - p) / (q - p);
+      if (ta > tb) std::swap(ta, tb);
+      t0 = std::max(t0, ta);
+      t1 = std::min(t1, tb);
+      if (t0 > t1) return false;
+    }
+    return true;
   }
 
   // Set bits of x (inline: the portable build has no popcnt instruction,

@@ -20,6 +20,12 @@ std::vector<int> brute_force(const std::vector<K::Triangle_3>& tris, const K::Se
   return out;
 }
 
+size_t cand_count(const TriangleGrid& grid, const K::Segment_3& s) {
+  std::vector<int> cand;
+  grid.candidates(s.bbox(), cand);
+  return cand.size();
+}
+
 std::vector<int> through_grid(const TriangleGrid& grid, const std::vector<K::Triangle_3>& tris,
                               const K::Segment_3& s, bool* answered) {
   std::vector<int> cand, out;
@@ -46,7 +52,7 @@ TEST(TriangleGrid, FindsEveryTriangleASegmentMeets) {
   tris.emplace_back(K::Point_3(0, 0.5, 0), K::Point_3(1, 0.5, 0), K::Point_3(0, 0.5, 1));
   TriangleGrid grid;
   grid.build(tris, 0.05);
-  int hits = 0, answered_count = 0;
+  int hits = 0, answered_count = 0, pruned = 0;
   for (int q = 0; q < 4000; ++q) {
     const K::Point_3 a(u(rng), u(rng), u(rng));
     const double len = q % 10 == 0 ? 0.8 : 0.06;  // some too long for the grid
@@ -60,9 +66,17 @@ TEST(TriangleGrid, FindsEveryTriangleASegmentMeets) {
     const std::vector<int> want = brute_force(tris, s);
     hits += !want.empty();
     ASSERT_EQ(got, want) << "segment " << s;
+    // The segment's own candidates (the cells along it) lose none either.
+    std::vector<int> along, met;
+    ASSERT_TRUE(grid.candidates(s, along));
+    for (int t : along)
+      if (CGAL::do_intersect(s, tris[t])) met.push_back(t);
+    ASSERT_EQ(met, want) << "segment " << s;
+    pruned += along.size() < cand_count(grid, s);
   }
   EXPECT_GT(answered_count, 3000);
   EXPECT_GT(hits, 100) << "the queries should meet triangles often";
+  EXPECT_GT(pruned, 30) << "the cells along a segment should hold fewer triangles than its box";
 }
 
 // A fine grid (about 80 cells a side) and long boxes: they span runs of
