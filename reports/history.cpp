@@ -3,6 +3,7 @@
 #include <dirent.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "psc/atomic_file.h"
 #include "psc/errors.h"
@@ -23,9 +24,37 @@ double step_seconds(const json& c, const char* step) {
   return c.contains(step) && c[step].is_object() ? c[step].value("seconds", 0.0) : 0.0;
 }
 
+// Whether a history row has what the page reads: a night, its verdict
+// counts (numbers) and its cases (objects).
+bool well_formed(const json& r) {
+  if (!r.is_object() || !r.contains("night") || !r["night"].is_string()) return false;
+  if (!r.contains("counts") || !r["counts"].is_object() || !r.contains("cases") || !r["cases"].is_object())
+    return false;
+  for (const auto& [verdict, n] : r["counts"].items())
+    if (!n.is_number_integer()) return false;
+  for (const auto& [id, c] : r["cases"].items())
+    if (!c.is_object()) return false;
+  return (!r.contains("case_seconds") || r["case_seconds"].is_number()) &&
+         (!r.contains("wall_seconds") || r["wall_seconds"].is_number());
+}
+
+// The rows of the history beside the reports; a malformed row (hand-edited,
+// or not written by delpsc) is left out with a warning naming it.
 json read_rows(const std::string& parent) {
-  const json h = read_json_file(parent + "/history.json");
-  return h.is_object() && h.contains("nights") ? h["nights"] : json::array();
+  const std::string path = parent + "/history.json";
+  const json h = read_json_file(path);
+  json rows = json::array();
+  if (!h.is_object() || !h.contains("nights") || !h["nights"].is_array()) return rows;
+  for (const json& r : h["nights"]) {
+    if (well_formed(r)) {
+      rows.push_back(r);
+      continue;
+    }
+    const std::string night = r.is_object() && r.contains("night") && r["night"].is_string() ? r["night"] : "?";
+    std::fprintf(stderr, "delpsc: warning: %s: night '%s' left out (a row needs a night, counts and cases)\n",
+                 path.c_str(), night.c_str());
+  }
+  return rows;
 }
 
 json write_history(const std::string& parent, json rows) {

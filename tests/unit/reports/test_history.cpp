@@ -50,6 +50,21 @@ TEST(History, ARowCountsVerdictsAndKeepsEachCase) {
   EXPECT_EQ(row["cases"]["b"]["picture"], "cases/b/surface.png");
 }
 
+// A row without counts or cases (not written by delpsc) would leave the
+// page reading fields that are not there: it is left out, the rest kept.
+TEST(History, AMalformedRowIsLeftOutAndTheNightStillJoins) {
+  const std::string root = fresh_dir("history-malformed");
+  std::ofstream(root + "/history.json")
+      << R"({"format":"delpsc-history","version":1,"nights":[{"night":"a"},{"night":"b","counts":{"pass":"x"},"cases":{}},)"
+      << R"({"night":"2026-12-10","counts":{"pass":1},"cases":{"a":{"verdict":"pass","seconds":1}},"case_seconds":1}]})";
+  const json h = update_history(root, "2026-12-14", night_results({run("a", "pass", 1, 1)}));
+  ASSERT_EQ(h["nights"].size(), 2u);
+  EXPECT_EQ(h["nights"][0]["night"], "2026-12-10");
+  EXPECT_EQ(h["nights"][1]["night"], "2026-12-14");
+  struct stat st;
+  EXPECT_EQ(::stat((root + "/history.html").c_str(), &st), 0) << "the page is written";
+}
+
 TEST(History, AnUpdateReplacesItsNightAndKeepsNightOrder) {
   const std::string root = fresh_dir("history");
   update_history(root, "2026-12-14", night_results({run("a", "fail", 1, 1)}));

@@ -67,7 +67,7 @@ TEST(ShardCosts, AnUnknownRunCostsTheMedian) {
 }
 
 TEST(ShardCosts, ReadsAHistoryOrAResultsFileAndRefusesOthers) {
-  const RunCosts from_history = read_run_costs(write_temp("history.json", R"({"format":"delpsc-history","version":1,
+  const RunCosts from_history = read_run_costs(write_temp("shard-costs-history.json", R"({"format":"delpsc-history","version":1,
     "nights":[{"night":"a","cases":{"x-p":{"seconds":1.0}}},{"night":"b","cases":{"x-p":{"seconds":4.0},"y-p":{"seconds":2.0}}}]})"));
   EXPECT_EQ(from_history, (RunCosts{{"x-p", 4.0}, {"y-p", 2.0}}));  // the latest night
   const RunCosts from_results = read_run_costs(write_temp("results.json", R"({"format":"delpsc-report","version":1,
