@@ -16,12 +16,14 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -146,16 +148,39 @@ std::string unreadable_array(vtkXMLDataElement& array) {
   return "";
 }
 
+long long count_attribute(vtkXMLDataElement& e, const char* name) {
+  const char* v = e.GetAttribute(name);
+  return v ? std::max(0LL, std::atoll(v)) : 0;
+}
+
+// The values VTK allocates for an array before it reads any (tuples times
+// components): the tuples are its piece's points or cells by section, a
+// <FieldData> array's own NumberOfTuples.
+long long claimed_values(vtkXMLDataElement& array, const std::string& section, const long long piece[2]) {
+  const char* name = array.GetAttribute("Name");
+  long long tuples = 0;
+  if (section == "Points" || section == "PointData") tuples = piece[0];
+  else if (section == "CellData" || (section == "Cells" && !(name && std::strcmp(name, "connectivity") == 0)))
+    tuples = piece[1];
+  else if (section == "FieldData") tuples = count_attribute(array, "NumberOfTuples");
+  const long long components = std::max(1LL, count_attribute(array, "NumberOfComponents"));
+  return tuples > std::numeric_limits<long long>::max() / components ? std::numeric_limits<long long>::max()
+                                                                       : tuples * components;
+}
+
 // The arrays of a .vtu as VTK's own XML parser sees them, checked before
 // VTK's reader builds anything from them. `where` names the element for
-// the message: piece:N, then the section and the array's name or position.
-void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const VtuBinaryLayout& layout) {
+// the message: piece:N, then the section and the array's name or position;
+// `piece` holds that piece's point and cell counts.
+void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const VtuBinaryLayout& layout,
+                     const long long piece_counts[2]) {
   int piece = 0;
   for (int i = 0; i < element.GetNumberOfNestedElements(); ++i) {
     vtkXMLDataElement* nested = element.GetNestedElement(i);
     const std::string name = nested->GetName();
     if (name == "Piece") {
-      check_arrays_in(*nested, "piece:" + std::to_string(piece++), layout);
+      const long long counts[2] = {count_attribute(*nested, "NumberOfPoints"), count_attribute(*nested, "NumberOfCells")};
+      check_arrays_in(*nested, "piece:" + std::to_string(piece++), layout, counts);
     } else if (name == "DataArray" || name == "Array") {
       const char* array = nested->GetAttribute("Name");
       const std::string label = (where.empty() ? "" : where + " ") + "<" + element.GetName() + "> array " +
@@ -163,11 +188,19 @@ void check_arrays_in(vtkXMLDataElement& element, const std::string& where, const
       const std::string why = unreadable_array(*nested);
       if (!why.empty())
         throw InputError("vtu-array-type", label, layout.path + ": " + label + " " + why + " [vtu-array-type]");
+      // As for a piece's counts: even compressed a value takes more than a
+      // thousandth of a byte.
+      const long long values = claimed_values(*nested, element.GetName(), piece_counts);
+      if (layout.file_bytes > 0 && static_cast<std::uintmax_t>(values) / 1000 > layout.file_bytes)
+        throw InputError("claimed-count", label,
+                         layout.path + ": " + label + " claims " + std::to_string(values) + " values, but the file's " +
+                             std::to_string(layout.file_bytes) + " bytes cannot hold more than " +
+                             std::to_string(1000 * layout.file_bytes) + ", even compressed [claimed-count]");
       const char* format = nested->GetAttribute("format");
       require_binary_claim_fits(layout, format ? format : "", nested->GetXMLByteIndex(), nested->GetAttribute("offset"),
                                 label);
     } else {
-      check_arrays_in(*nested, where, layout);
+      check_arrays_in(*nested, where, layout, piece_counts);
     }
   }
 }
@@ -195,7 +228,8 @@ void require_vtu_arrays_readable(const std::string& path) {
     const char* encoding = appended->GetAttribute("encoding");
     layout.appended_base64 = encoding && std::strcmp(encoding, "base64") == 0;
   }
-  check_arrays_in(root, "", layout);
+  const long long no_piece[2] = {0, 0};
+  check_arrays_in(root, "", layout, no_piece);
 }
 
 // A cell's point count as its type needs it: VTK takes the counts from the

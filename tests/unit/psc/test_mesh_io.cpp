@@ -290,6 +290,34 @@ TEST(MeshIo, VtuBinaryHeaderClaimsAreCheckedAgainstTheFile) {
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
 }
 
+// VTK allocates an array's tuples times components before it reads any
+// value: a piece's counts (each within the file) times a large component
+// count, or a <FieldData> array's own NumberOfTuples, are checked the same
+// way (an OOM the vtu harness found in CI).
+TEST(MeshIo, VtuArrayClaimsAreCheckedAgainstTheFile) {
+  const std::string good = temp_path("values.vtu");
+  write_mesh(small_mesh(), good);
+  const std::string text = slurp(good);
+  auto replaced = [&](std::string bad, const std::string& from, const std::string& to) {
+    const size_t at = bad.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) bad.replace(at, from.size(), to);
+    return bad;
+  };
+  const size_t at = text.find("NumberOfPoints=\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::string points = text.substr(at, text.find('"', at + 16) + 1 - at);
+  const std::string many = replaced(replaced(text, points, "NumberOfPoints=\"1000000\""),
+                                    "type=\"Float64\" Name=\"weight\"",
+                                    "type=\"Float64\" NumberOfComponents=\"65536\" Name=\"weight\"");
+  expect_refused("components-claim.vtu", many, "claimed-count",
+                 "piece:0 <PointData> array 'weight' claims 65536000000 values");
+  const std::string tuples = replaced(text, "Name=\"labels_trusted\" NumberOfTuples=\"1\"",
+                                      "Name=\"labels_trusted\" NumberOfTuples=\"4000000000\"");
+  expect_refused("tuples-claim.vtu", tuples, "claimed-count", "<FieldData> array 'labels_trusted' claims 4000000000 values");
+  EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
+}
+
 // The same check on appended data (files VTK wrote, raw and base64): the
 // first header after the "_" made to claim billions of blocks.
 TEST(MeshIo, VtuAppendedHeaderClaimsAreChecked) {
