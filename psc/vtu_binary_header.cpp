@@ -85,6 +85,27 @@ std::uintmax_t word(const std::vector<unsigned char>& bytes, int k, const VtuBin
   return v;
 }
 
+// The compressed size of each block follows the three words: VTK allocates
+// a buffer of that size before it reads the block, so each must lie within
+// the file. Read when the header's words can be (a few blocks: the first
+// 4 KiB of an inline array).
+void require_compressed_blocks_fit(const VtuBinaryLayout& layout, const std::string& format, std::int64_t element_at,
+                                   const char* offset, const std::string& label,
+                                   const std::vector<unsigned char>& first) {
+  const std::uintmax_t blocks = word(first, 0, layout);
+  if (blocks == 0 || blocks > 512) return;
+  const size_t n = static_cast<size_t>((3 + blocks) * static_cast<std::uintmax_t>(layout.word_bytes));
+  const std::vector<unsigned char> bytes = header_bytes(layout, format, element_at, offset, n);
+  if (bytes.size() < n) return;
+  for (std::uintmax_t b = 0; b < blocks; ++b) {
+    const std::uintmax_t size = word(bytes, static_cast<int>(3 + b), layout);
+    if (size <= layout.file_bytes) continue;
+    throw InputError("claimed-count", label,
+                     layout.path + ": " + label + " claims a compressed block of " + std::to_string(size) +
+                         " bytes, but the file has " + std::to_string(layout.file_bytes) + " [claimed-count]");
+  }
+}
+
 }  // namespace
 
 void require_binary_claim_fits(const VtuBinaryLayout& layout, const std::string& format, std::int64_t element_at,
@@ -102,7 +123,10 @@ void require_binary_claim_fits(const VtuBinaryLayout& layout, const std::string&
     const std::uintmax_t tail = last ? last : block;
     claimed = blocks == 0 ? 0 : std::max(block, full > most - tail ? most : full + tail);
   }
-  if (claimed <= limit) return;
+  if (claimed <= limit) {
+    if (layout.compressed) require_compressed_blocks_fit(layout, format, element_at, offset, label, bytes);
+    return;
+  }
   throw InputError("claimed-count", label,
                    layout.path + ": " + label + " claims " + std::to_string(claimed) + " bytes" +
                        (layout.compressed ? " once uncompressed" : "") + ", but the file's " +

@@ -287,6 +287,14 @@ TEST(MeshIo, VtuBinaryHeaderClaimsAreCheckedAgainstTheFile) {
   std::string bad = text;
   bad.replace(bad.find(weight), weight.size(), bad_weight);
   expect_refused("block-claim.vtu", bad, "claimed-count", "piece:0 <PointData> array 'weight' claims");
+  // One sane block whose compressed size (the fourth word) is 2^32 - 2^28:
+  // VTK allocates that much before it reads the block (the vtu harness).
+  std::string bad_size = weight;
+  bad_size.replace(start, 24, "AQAAAACAAAA4BAAAAAAA8A==");
+  bad = text;
+  bad.replace(bad.find(weight), weight.size(), bad_size);
+  expect_refused("size-claim.vtu", bad, "claimed-count",
+                 "piece:0 <PointData> array 'weight' claims a compressed block of 4026531840 bytes");
   EXPECT_EQ(read_mesh(good).tets.size(), small_mesh().tets.size());
 }
 
