@@ -297,15 +297,16 @@ void MshReader::read_node_data() {
 }
 
 // delpsc's labels when every element has one physical group named as
-// delpsc names them; else the physical (or entity) tag minus one, and the
-// checkers assign elements by geometry.
+// delpsc names them; else the physical (or entity) tag minus one (-1, no
+// element, for a tag below 1), and the checkers assign elements by
+// geometry.
 void MshReader::label_elements() {
   bool trusted = !origins.empty();
   std::vector<int> label(origins.size());
   for (size_t i = 0; i < origins.size(); ++i) {
     const Origin& o = origins[i];
     const long long tag = o.physicals.size() == 1 ? o.physicals[0] : o.entity;
-    label[i] = static_cast<int>(tag) - 1;
+    label[i] = tag >= 1 ? static_cast<int>(tag - 1) : -1;  // tags are int32: tag - 1 fits; none below 1
     const auto name = names.find({o.dim, tag});
     trusted = trusted && o.physicals.size() == 1 && name != names.end() && name->second == msh_group_name(o.dim, label[i]);
   }

@@ -176,6 +176,21 @@ TEST(Msh, RefusesHostileFilesNamingTheRule) {
   EXPECT_EQ(rule_of("empty", ""), "msh-syntax");
 }
 
+// A tag's label is the tag minus one; the smallest int32 tag made that
+// overflow (UB found by the msh harness). Tags below 1 label no element.
+TEST(Msh, TagsBelowOneLabelNoElement) {
+  for (const char* tag : {"-2147483648", "0", "-5"}) {
+    const std::string path = temp_path(std::string("tag") + tag + ".msh");
+    write_text(path, kHead + kNodes + elements(std::string("3 ") + tag + " 4 1\n1 1 2 3 4\n"));
+    const StratifiedMesh m = read_mesh(path);
+    ASSERT_EQ(m.tets.size(), 1u) << tag;
+    EXPECT_EQ(m.tets[0].volume, -1) << tag;
+  }
+  const std::string path = temp_path("tag7.msh");
+  write_text(path, kHead + kNodes + elements("3 7 4 1\n1 1 2 3 4\n"));
+  EXPECT_EQ(read_mesh(path).tets[0].volume, 6);
+}
+
 TEST(Msh, RefusesTruncatedBinaryBlocks) {
   const std::string full = gmsh_cube("trunc", "msh41", true, kFreeNames);
   std::ifstream in(full, std::ios::binary);
