@@ -43,7 +43,6 @@ Mesher::Outcome Mesher::try_insert_surface_point(const Hit& h, const Key& facet,
     return refine_ball(r.ball) ? Outcome::BallRefined : Outcome::Failed;
   }
   if (insert_point(h.x, refinement_record(h.x, 2, h.patch), hint, nullptr) == VH()) return Outcome::Skipped;
-  if (labels_kept_) label_star();
   ++(disk ? result_.stats.inserted_disk : result_.stats.inserted_size);
   return Outcome::Inserted;
 }
@@ -168,7 +167,6 @@ bool Mesher::mesh2() {
 
 bool Mesher::insert_seed(const Point3& x, int patch, CH hint) {
   if (insert_point(x, refinement_record(x, 2, patch), hint, nullptr) == VH()) return false;
-  if (labels_kept_) label_star();
   ++result_.stats.inserted_disk;
   return true;
 }

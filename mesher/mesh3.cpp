@@ -59,7 +59,6 @@ bool Mesher::refine_encroached(const Encroached& enc, CH hint, bool* surface_cha
   if (insert_point(h.x, refinement_record(h.x, 2, h.patch), hint, nullptr) == VH()) return false;
   *surface_changed = true;
   ++result_.stats.inserted_encroached;
-  label_star();  // star_: the new point's cells, labelled across unrestricted facets
   return true;
 }
 

@@ -135,11 +135,11 @@ double Mesher::cone_quality(const Point3& x, const Facet& f) const {
 // For a new point at x whose conflict zone is found: the smallest dihedral
 // angle of the labelled new cells, and in old_quality that of the labelled
 // cells replaced; -1 when the zone reaches the hull or would hide a vertex.
-double Mesher::zone_quality(const Point3& x, PumpZone& zone, double* old_quality) const {
+double Mesher::zone_quality(const Point3& x, PumpZone& zone, double& old_quality) const {
   for (CH c : zone.cells)
     if (rt_.is_infinite(c)) return -1;
   if (hides_vertex(zone.cells, zone.boundary, VH(), zone)) return -1;
-  *old_quality = labelled_quality(zone.cells);
+  old_quality = labelled_quality(zone.cells);
   double quality = 180;
   for (const Facet& f : zone.boundary) quality = std::min(quality, cone_quality(x, f));
   return quality;

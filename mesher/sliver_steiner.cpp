@@ -65,7 +65,7 @@ bool Mesher::steiner_for(const SliverItem& item) {
   for (const Point3& x : steiner_candidates(item.cell)) {
     if (!steiner_allowed(x, volume, item.cell)) continue;
     double old_quality = 180;
-    const double quality = zone_quality(x, zone_, &old_quality);
+    const double quality = zone_quality(x, zone_, old_quality);
     if (!(quality > old_quality)) {
       ++stats.steiner_worse;
       continue;

@@ -140,7 +140,6 @@ int Mesher::refine_surface_slivers(double bound) {
     const std::optional<Hit> h = largest_hit(around, &size);
     if (!h || (!t.across && size <= surface_sliver_floor(t.cell, h->x))) continue;
     if (insert_point(h->x, refinement_record(h->x, 2, h->patch), t.cell, nullptr) == VH()) continue;
-    if (labels_kept_) label_star();
     ++inserted;
   }
   result_.stats.surface_sliver_points += inserted;

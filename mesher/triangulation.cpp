@@ -157,7 +157,9 @@ VH Mesher::insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool*
   cells.clear();
   rt_.find_conflicts(wp, c, std::back_inserter(bfacets), std::back_inserter(cells));
   if (cells.empty() || bfacets.empty()) return VH();
-  return insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
+  const VH v = insert_in_zone(x, rec, cells, bfacets.front(), surface_changed);
+  if (labels_kept_) label_star();  // star_: the new point's cells
+  return v;
 }
 
 void Mesher::rebuild(const std::vector<VertexRecord>& keep) {

@@ -225,7 +225,7 @@ class Mesher {
   bool hides_vertex(const std::vector<CH>& cells, const std::vector<Facet>& boundary, VH moved,
                     PumpZone& scratch) const;
   double cone_quality(const Point3& x, const Facet& f) const;
-  double zone_quality(const Point3& x, PumpZone& zone, double* old_quality) const;
+  double zone_quality(const Point3& x, PumpZone& zone, double& old_quality) const;
   void zone_restricted(const PumpZone& zone, FacetPatches& out) const;
   bool pump_keeps_surface(int v, const WP& wp, const PumpZone& zone);
   std::vector<double> pump_radii(int v, double r0, double rmax);
