@@ -130,7 +130,7 @@ void Mesher::repair_disk(int v) {
   }
   if (!best) return;
   const Hit h = *best;
-  try_insert_surface_point(h, best_key, restricted_[best_key].cell, true);
+  try_insert_surface_point(h, best_key, restricted_.find(best_key)->second.cell, true);
 }
 
 bool Mesher::mesh2() {
@@ -156,7 +156,7 @@ bool Mesher::mesh2() {
         if (hit_size(item.second, x) == item.first) h = &x;
       if (!h) continue;
       const Hit copy = *h;
-      const Outcome o = try_insert_surface_point(copy, item.second, restricted_[item.second].cell, false);
+      const Outcome o = try_insert_surface_point(copy, item.second, it->second.cell, false);
       if (o == Outcome::Failed) return false;
       continue;
     }

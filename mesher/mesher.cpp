@@ -157,6 +157,7 @@ MeshResult Mesher::run() {
   // order is never worse than exudation alone (relocation first can leave a
   // sliver exudation cannot undo, where exudation alone did better).
   const bool slivers = ok && !params_.surface_only;
+  restricted_.stop_listing();  // no umbrella is asked from here on
   if (slivers && params_.exude) exude_slivers();
   const bool relocate = params_.relocate && params_.criteria.sliver_bound > 0;
   for (int round = 0; slivers && relocate && ok && round < kSliverRounds; ++round) {

@@ -63,7 +63,7 @@ void Mesher::mark_kept_facets(const std::vector<CH>& cells, const OldFacets& sav
       if (!finite_facet(f)) continue;
       const Key k = key_of(f);
       if (!std::binary_search(saved.begin(), saved.end(), std::pair<Key, Hits>{k, Hits()}, key_less)) continue;
-      restricted_.try_emplace(k).first->second.cell = c;
+      restricted_.at_or_new(k).cell = c;
       c->info().maybe_restricted |= static_cast<unsigned char>(1u << i);
       const CH n = c->neighbor(i);
       n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(c));
@@ -106,7 +106,7 @@ void Mesher::restore_facets(const std::vector<CH>& cells, OldFacets& saved, OldF
       std::pair<Key, Hits>* e = find_key(saved, k);
       if (!e) e = find_key(taken, k);
       if (!e) continue;
-      Entry& entry = restricted_.try_emplace(k).first->second;
+      Entry& entry = restricted_.at_or_new(k);
       entry.hits = std::move(e->second);
       entry.cell = c;
       c->info().maybe_restricted |= static_cast<unsigned char>(1u << i);

@@ -37,7 +37,6 @@ void Mesher::release_refinement() {
   release(conflict_internal_);
   release(conflict_cells_);
   release(old_);
-  release(umbrella_cells_);
   release(points_);
   release(size_queue_);
   release(ball_grid_);
@@ -105,7 +104,7 @@ void Mesher::output_triangles(const std::vector<int>& index) {
       m.triangles.push_back({w, h.patch});
     }
   }
-  release(restricted_);
+  restricted_.release();
   give_back_free_memory();
   std::sort(m.triangles.begin(), m.triangles.end(), [](const auto& a, const auto& b) {
     return std::tie(a.patch, a.v) < std::tie(b.patch, b.v);

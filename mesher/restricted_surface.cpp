@@ -2,6 +2,7 @@
 // realising size(t, sigma) on each), the table of restricted facets kept up
 // to date, and the umbrella of a vertex for the Disk Condition.
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include <boost/container/small_vector.hpp>
@@ -114,20 +115,33 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   }
   Hits h = restrict_facet(f);
   Hits before;
-  if (old)  // sorted by key; an entry is consumed by taking its hits (which leaves it empty)
+  // The old hits: in the table for a facet on an insertion's zone boundary
+  // (take_zone_restricted(); flagged in the cell outside), else in `old`
+  // (sorted by key; an entry is consumed by taking its hits, which leaves it
+  // empty).
+  const CH out = f.first->neighbor(f.second);
+  auto kept = restricted_.end();
+  if (old && ((out->info().maybe_restricted >> out->index(f.first)) & 1)) kept = restricted_.find(k);
+  if (kept != restricted_.end()) {
+    before = std::move(kept->second.hits);
+  } else if (old) {
     if (auto* o = find_key(*old, k)) before = std::move(o->second);
+  }
   if (!old || !same_patches(h, before)) {
     for (int v : k) mark_dirty(v);
     if (old) surface_changed_ = true;
   }
-  if (h.empty()) return;
+  if (h.empty()) {
+    if (kept != restricted_.end()) restricted_.erase(kept);
+    return;
+  }
   for (const Hit& x : h) {
     const double size = hit_size(k, x);
     if (size > size_bound(x.x) || poorly_shaped(k, size)) size_queue_.push({size, k});
   }
-  auto it = restricted_.try_emplace(k).first;
-  it->second.hits = std::move(h);
-  it->second.cell = f.first;
+  Entry& entry = restricted_.at_or_new(k);
+  entry.hits = std::move(h);
+  entry.cell = f.first;
   f.first->info().maybe_restricted |= static_cast<unsigned char>(1u << f.second);
   const CH n = f.first->neighbor(f.second);
   n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(f.first));
@@ -135,39 +149,12 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
 
 std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
   std::vector<UmbrellaTriangle> umb;
-  // The restricted facets through v, found round v in the triangulation
-  // (every restricted facet is flagged in both its cells), in key order (a
-  // fixed order for the Disk Condition's verdict). The cells round v are
-  // walked across the facets through v, marked visited with the TDS's own
-  // flag (cleared again at the end); a facet through v is met from both of
-  // its cells and taken from the one at the lower address.
-  const VH vh = records_[v].vh;
-  if (vh == VH()) return umb;
+  // The restricted facets through v, in key order (a fixed order for the
+  // Disk Condition's verdict).
+  assert(restricted_.listing());
+  if (records_[v].vh == VH()) return umb;
   boost::container::small_vector<std::pair<Key, const Entry*>, 16> facets;
-  auto& cells = umbrella_cells_;
-  cells.clear();
-  cells.push_back(vh->cell());
-  vh->cell()->tds_data().mark_processed();
-  for (size_t at = 0; at < cells.size(); ++at) {
-    const CH c = cells[at];
-    const int iv = c->index(vh);
-    const unsigned bits = c->info().maybe_restricted;
-    for (int i = 0; i < 4; ++i) {
-      if (i == iv) continue;
-      const CH n = c->neighbor(i);
-      if (!n->tds_data().processed()) {
-        n->tds_data().mark_processed();
-        cells.push_back(n);
-      }
-      if (!((bits >> i) & 1) || !(&*c < &*n)) continue;
-      const Facet f(c, i);
-      if (!finite_facet(f)) continue;
-      const Key k = key_of(f);
-      auto it = restricted_.find(k);
-      if (it != restricted_.end()) facets.emplace_back(k, &it->second);
-    }
-  }
-  for (CH c : cells) c->tds_data().clear();
+  for (const auto* e : restricted_.through(v)) facets.emplace_back(e->first, &e->second);
   std::sort(facets.begin(), facets.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& [k, entry] : facets) {
     std::array<int, 2> link;

@@ -99,6 +99,24 @@ void Mesher::take_restricted(CH c, OldFacets& old) {
   }
 }
 
+// Only the facets between two cells of the zone vanish; the table keeps
+// those on its boundary, which store_facet() then compares and updates in
+// place, instead of taking them out and putting them back.
+void Mesher::take_zone_restricted(const std::vector<CH>& cells, OldFacets& old) {
+  for (CH c : cells) c->tds_data().mark_in_conflict();
+  for (CH c : cells)
+    for (int i = 0; i < 4; ++i) {
+      if (!((c->info().maybe_restricted >> i) & 1) || !c->neighbor(i)->tds_data().is_in_conflict()) continue;
+      const Facet f(c, i);
+      if (!finite_facet(f)) continue;
+      auto it = restricted_.find(key_of(f));
+      if (it == restricted_.end()) continue;
+      old.emplace_back(it->first, std::move(it->second.hits));
+      restricted_.erase(it);
+    }
+  for (CH c : cells) c->tds_data().clear();
+}
+
 // Each facet once: a facet between two of the cells is done from the first
 // visited. The visited mark is the TDS's own per-cell flag (clear between
 // CGAL's operations; cleared again below).
@@ -127,7 +145,7 @@ VH Mesher::insert_in_zone(const Point3& x, const VertexRecord& rec, const std::v
   // Facets of the conflict cells vanish or change: take them out.
   OldFacets& old = old_;
   old.clear();
-  for (CH c : cells) take_restricted(c, old);
+  take_zone_restricted(cells, old);
   const int id = add_record(rec);
   in_dirty_.push_back(false);
   VH v = rt_.insert_in_hole(WP(to_cgal(x), 0.0), cells.begin(), cells.end(), boundary.first, boundary.second);

@@ -24,6 +24,7 @@
 #include "mesher/apex_sizing.h"
 #include "mesher/ball_topology.h"
 #include "mesher/delpsc_mesher.h"
+#include "mesher/detail/restricted_table.h"
 #include "mesher/detail/sliver_queue.h"
 #include "mesher/detail/triangulation.h"
 #include "mesher/disk_condition.h"
@@ -92,6 +93,8 @@ class Mesher {
   VH insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed);
   // Moves the restricted facets of c (those in the table) to `old`.
   void take_restricted(CH c, OldFacets& old);
+  // Moves the restricted facets inside a conflict zone to `old`.
+  void take_zone_restricted(const std::vector<CH>& cells, OldFacets& old);
   // Stores the facets of `cells` against `old`, the restricted facets they
   // replace: surface_changed_ says whether one is new or changed.
   void store_cells_facets(const std::vector<CH>& cells, OldFacets& old);
@@ -291,18 +294,8 @@ class Mesher {
   std::vector<VertexTraits> patch_traits_;  // per patch: {patches = {p}}
   VertexTraits no_traits_;
   // Restricted facets by vertex ids, with a cell holding the facet (a locate
-  // hint). Hashed: nothing iterates it in an order that reaches the output
-  // (output() sorts what it collects).
-  // noexcept: the table then keeps no hash code in its nodes.
-  struct KeyHash {
-    size_t operator()(const Key& k) const noexcept {
-      uint64_t h = 1469598103934665603ull;
-      for (int x : k) h = (h ^ static_cast<uint32_t>(x)) * 1099511628211ull;
-      return static_cast<size_t>(h ^ (h >> 29));
-    }
-  };
-  std::unordered_map<Key, Entry, KeyHash> restricted_;
-  mutable std::vector<CH> umbrella_cells_;  // scratch of umbrella()
+  // hint), and each vertex's until the sliver phases.
+  RestrictedTable<Entry> restricted_;
   bool surface_changed_ = false;
   // Scratch of the insertions, kept from one to the next: the conflict zone
   // and the restricted facets it removes.
