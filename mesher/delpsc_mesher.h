@@ -107,7 +107,7 @@ struct MeshStats {
   long skipped_tet = 0;        // orthocenters skipped (near a ball, encroaching near a ball)
   long inserted_encroached = 0;  // surface points of facets a skinny tet's orthocenter encroached
   long dropped_points = 0;     // refinement points removed by ball refinement
-  long exact_orthocenters = 0; // orthocenters computed exactly (slivers: intervals too wide)
+  long exact_orthocenters = 0; // orthocenters computed exactly (intervals wider than a relative 1e-5)
   long relocate_slivers = 0;   // tets below the sliver bound when relocation began
   long relocate_moves = 0;     // volume points moved (moves kept)
   long relocate_in_place = 0;  // moves judged without moving (v's star stays), kept or refused

@@ -219,7 +219,7 @@ bool Mesher::pump_keeps_surface(int v, const WP& wp, const PumpZone& zone) {
 void Mesher::pump(int v, double radius, const PumpZone& zone) {
   OldFacets& old = old_;
   old.clear();
-  for (CH c : zone.cells) take_restricted(c, old);
+  take_zone_restricted(zone.cells, old);
   VertexRecord& r = records_[v];
   r.radius = radius;
   const Facet& f = zone.boundary.front();

@@ -243,7 +243,7 @@ bool Mesher::move_in_place(int v, const Point3& x) {
   if (!pump_keeps_surface(v, wp, zone)) return false;
   OldFacets& old = old_;
   old.clear();
-  for (CH c : star_) take_restricted(c, old);
+  take_zone_restricted(star_, old);
   vh->set_point(wp);
   records_[v].p = x;
   for (CH c : star_) c->info().has_ortho = false;

@@ -78,7 +78,7 @@ bool Mesher::steiner_for(const SliverItem& item) {
     }
     OldFacets& old = old_;
     old.clear();
-    for (CH c : zone_.cells) take_restricted(c, old);
+    take_zone_restricted(zone_.cells, old);
     add_record(refinement_record(x, 3, volume));
     in_dirty_.push_back(false);
     const Facet& f = zone_.boundary.front();

@@ -65,16 +65,19 @@ P3 Mesher::ortho_of(IdPoints v) const {
 }
 
 P3 Mesher::accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP& s) const {
+  using I = CGAL::Interval_nt<false>;
+  I x, y, z;
+  bool bounded = false;
   {
     CGAL::Protect_FPU_rounding<true> guard;
-    using I = CGAL::Interval_nt<false>;
     I nx, ny, nz, den;
     CGAL::determinants_for_weighted_circumcenterC3(
         I(p.x()), I(p.y()), I(p.z()), I(p.weight()), I(q.x()), I(q.y()), I(q.z()), I(q.weight()), I(r.x()), I(r.y()),
         I(r.z()), I(r.weight()), I(s.x()), I(s.y()), I(s.z()), I(s.weight()), nx, ny, nz, den);
     if (den.inf() > 0 || den.sup() < 0) {
       const I inv = I(1) / (I(2) * den);
-      const I x = I(p.x()) + nx * inv, y = I(p.y()) - ny * inv, z = I(p.z()) + nz * inv;
+      x = I(p.x()) + nx * inv, y = I(p.y()) - ny * inv, z = I(p.z()) + nz * inv;
+      bounded = true;
       // Far from the domain (cells of the far-away box) an error relative to
       // the distance moves the crossings near the domain no more.
       const double far = std::max({std::abs(x.inf() - mid_[0]), std::abs(y.inf() - mid_[1]), std::abs(z.inf() - mid_[2])});
@@ -83,6 +86,17 @@ P3 Mesher::accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP&
         return P3(0.5 * (x.inf() + x.sup()), 0.5 * (y.inf() + y.sup()), 0.5 * (z.inf() + z.sup()));
     }
   }
+  // Wider. CGAL's exact construction builds the same intervals (its lazy
+  // kernel's approximation is this formula) and rounds each coordinate to
+  // their midpoint while they are within its to_double precision (1e-5
+  // relative); only beyond that does it compute exactly. The first case is
+  // answered here, as it would answer it, without building the lazy
+  // construction (its allocations and locks were a third of the
+  // orthocenters' time).
+  const double precision = CGAL::Epeck::FT::get_relative_precision_of_to_double();
+  if (bounded && CGAL::has_smaller_relative_precision(x, precision) &&
+      CGAL::has_smaller_relative_precision(y, precision) && CGAL::has_smaller_relative_precision(z, precision))
+    return P3(CGAL::to_double(x), CGAL::to_double(y), CGAL::to_double(z));
   ++exact_orthocenters_;
   return rt_.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r, s, true);
 }

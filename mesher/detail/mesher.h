@@ -81,11 +81,12 @@ class Mesher {
   using IdPoints = std::array<std::pair<int, const WP*>, 4>;
   P3 ortho_of(IdPoints v) const;
   // The orthocenter to within ortho_tolerance_ (certified by interval
-  // arithmetic), exact where the intervals are wider. CGAL's robust
-  // construction only promises a point inside the orthosphere: on a sliver
-  // (four nearly cocircular surface samples) that can be far from the true
-  // orthocenter, on the wrong side of the patch, and the restricted facets
-  // come out wrong.
+  // arithmetic); where the intervals are wider, what CGAL's exact
+  // construction gives: the intervals' midpoints while they are within a
+  // relative 1e-5, else exact. CGAL's robust construction only promises a
+  // point inside the orthosphere: on a sliver (four nearly cocircular
+  // surface samples) that can be far from the true orthocenter, on the
+  // wrong side of the patch, and the restricted facets come out wrong.
   P3 accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP& s) const;
   // Inserts an unweighted point whose conflict zone is known.
   VH insert_in_zone(const Point3& x, const VertexRecord& rec, const std::vector<CH>& cells,
