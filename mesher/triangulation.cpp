@@ -101,16 +101,19 @@ P3 Mesher::accurate_orthocenter(const WP& p, const WP& q, const WP& r, const WP&
   return rt_.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r, s, true);
 }
 
+// The restricted facet (c, i), if any, moves from the table to `old`.
+void Mesher::take_facet(CH c, int i, OldFacets& old) {
+  if (!((c->info().maybe_restricted >> i) & 1)) return;
+  const Facet f(c, i);
+  if (!finite_facet(f)) return;
+  auto it = restricted_.find(key_of(f));
+  if (it == restricted_.end()) return;
+  old.emplace_back(it->first, std::move(it->second.hits));
+  restricted_.erase(it);
+}
+
 void Mesher::take_restricted(CH c, OldFacets& old) {
-  for (int i = 0; i < 4; ++i) {
-    if (!((c->info().maybe_restricted >> i) & 1)) continue;
-    const Facet f(c, i);
-    if (!finite_facet(f)) continue;
-    auto it = restricted_.find(key_of(f));
-    if (it == restricted_.end()) continue;
-    old.emplace_back(it->first, std::move(it->second.hits));
-    restricted_.erase(it);
-  }
+  for (int i = 0; i < 4; ++i) take_facet(c, i, old);
 }
 
 // Only the facets between two cells of the zone vanish; the table keeps
@@ -119,15 +122,8 @@ void Mesher::take_restricted(CH c, OldFacets& old) {
 void Mesher::take_zone_restricted(const std::vector<CH>& cells, OldFacets& old) {
   for (CH c : cells) c->tds_data().mark_in_conflict();
   for (CH c : cells)
-    for (int i = 0; i < 4; ++i) {
-      if (!((c->info().maybe_restricted >> i) & 1) || !c->neighbor(i)->tds_data().is_in_conflict()) continue;
-      const Facet f(c, i);
-      if (!finite_facet(f)) continue;
-      auto it = restricted_.find(key_of(f));
-      if (it == restricted_.end()) continue;
-      old.emplace_back(it->first, std::move(it->second.hits));
-      restricted_.erase(it);
-    }
+    for (int i = 0; i < 4; ++i)
+      if (c->neighbor(i)->tds_data().is_in_conflict()) take_facet(c, i, old);
   for (CH c : cells) c->tds_data().clear();
 }
 

@@ -94,6 +94,7 @@ class Mesher {
   VH insert_point(const Point3& x, const VertexRecord& rec, CH hint, bool* surface_changed);
   // Moves the restricted facets of c (those in the table) to `old`.
   void take_restricted(CH c, OldFacets& old);
+  void take_facet(CH c, int i, OldFacets& old);
   // Moves the restricted facets inside a conflict zone to `old`.
   void take_zone_restricted(const std::vector<CH>& cells, OldFacets& old);
   // Stores the facets of `cells` against `old`, the restricted facets they
