@@ -143,8 +143,7 @@ void Mesher::store_facet(const Facet& f, OldFacets* old, std::vector<Key>* done)
   entry.hits = std::move(h);
   entry.cell = f.first;
   f.first->info().maybe_restricted |= static_cast<unsigned char>(1u << f.second);
-  const CH n = f.first->neighbor(f.second);
-  n->info().maybe_restricted |= static_cast<unsigned char>(1u << n->index(f.first));
+  out->info().maybe_restricted |= static_cast<unsigned char>(1u << out->index(f.first));
 }
 
 std::vector<UmbrellaTriangle> Mesher::umbrella(int v, std::vector<std::pair<Key, const Hit*>>* hits) const {
