@@ -15,8 +15,6 @@ namespace {
 // zlib reaches about 1032:1 and LZ4 255:1; a whole file of meshes (points
 // do not repeat) stays far below this.
 constexpr std::uintmax_t kMaxCompression = 4096;
-// Block sizes read from a compressed array's header at most.
-constexpr std::uintmax_t kMaxHeaderBlocks = 512;
 
 int base64_value(char c) {
   if (c >= 'A' && c <= 'Z') return c - 'A';
@@ -43,13 +41,12 @@ std::vector<unsigned char> base64_prefix(const char* text, size_t n) {
   return out;
 }
 
-// Up to n bytes of the file from `at` (fewer at its end).
 std::vector<unsigned char> file_bytes_at(const std::string& path, std::int64_t at, size_t n) {
   std::ifstream in(path, std::ios::binary);
   in.seekg(at);
   std::vector<unsigned char> out(n);
   in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n));
-  out.resize(in.gcount() > 0 ? static_cast<size_t>(in.gcount()) : 0);
+  out.resize(in ? n : 0);
   return out;
 }
 
@@ -90,13 +87,16 @@ std::uintmax_t word(const std::vector<unsigned char>& bytes, int k, const VtuBin
 
 // The compressed size of each block follows the three words: VTK allocates
 // a buffer of that size before it reads the block, so each must lie within
-// the file. Checked when the header's words are all in `bytes` (a few
-// blocks: the first 4 KiB of an inline array).
-void require_compressed_blocks_fit(const VtuBinaryLayout& layout, const std::string& label,
-                                   const std::vector<unsigned char>& bytes) {
-  const std::uintmax_t blocks = word(bytes, 0, layout);
-  if (blocks == 0 || blocks > kMaxHeaderBlocks) return;
-  if (bytes.size() < (3 + blocks) * static_cast<std::uintmax_t>(layout.word_bytes)) return;
+// the file. Read when the header's words can be (a few blocks: the first
+// 4 KiB of an inline array).
+void require_compressed_blocks_fit(const VtuBinaryLayout& layout, const std::string& format, std::int64_t element_at,
+                                   const char* offset, const std::string& label,
+                                   const std::vector<unsigned char>& first) {
+  const std::uintmax_t blocks = word(first, 0, layout);
+  if (blocks == 0 || blocks > 512) return;
+  const size_t n = static_cast<size_t>((3 + blocks) * static_cast<std::uintmax_t>(layout.word_bytes));
+  const std::vector<unsigned char> bytes = header_bytes(layout, format, element_at, offset, n);
+  if (bytes.size() < n) return;
   for (std::uintmax_t b = 0; b < blocks; ++b) {
     const std::uintmax_t size = word(bytes, static_cast<int>(3 + b), layout);
     if (size <= layout.file_bytes) continue;
@@ -110,12 +110,9 @@ void require_compressed_blocks_fit(const VtuBinaryLayout& layout, const std::str
 
 void require_binary_claim_fits(const VtuBinaryLayout& layout, const std::string& format, std::int64_t element_at,
                                const char* offset, const std::string& label) {
-  // The header's first words, and for a compressed array as many block
-  // sizes as the first 4 KiB hold: read once.
   const int words = layout.compressed ? 3 : 1;
   const size_t n = static_cast<size_t>(words * layout.word_bytes);
-  const size_t wanted = layout.compressed ? static_cast<size_t>((3 + kMaxHeaderBlocks) * layout.word_bytes) : n;
-  const std::vector<unsigned char> bytes = header_bytes(layout, format, element_at, offset, wanted);
+  const std::vector<unsigned char> bytes = header_bytes(layout, format, element_at, offset, n);
   if (bytes.size() < n || layout.file_bytes == 0) return;
   const std::uintmax_t limit = layout.compressed ? kMaxCompression * layout.file_bytes : layout.file_bytes;
   std::uintmax_t claimed = word(bytes, 0, layout);
@@ -127,7 +124,7 @@ void require_binary_claim_fits(const VtuBinaryLayout& layout, const std::string&
     claimed = blocks == 0 ? 0 : std::max(block, full > most - tail ? most : full + tail);
   }
   if (claimed <= limit) {
-    if (layout.compressed) require_compressed_blocks_fit(layout, label, bytes);
+    if (layout.compressed) require_compressed_blocks_fit(layout, format, element_at, offset, label, bytes);
     return;
   }
   throw InputError("claimed-count", label,
